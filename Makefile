@@ -1,0 +1,27 @@
+# The commands a newcomer runs. Each installs missing Debian packages first, then configures a
+# Release build in build/ and builds what it needs.
+BUILD_DIR ?= build
+JOBS ?= $(shell nproc)
+GEOREG_DATA ?= $(abspath ../shared/data)
+export GEOREG_DATA
+
+.PHONY: deps configure build test bench clean
+
+deps:
+	@bash scripts/install-deps.sh
+
+configure: deps
+	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DCMAKE_EXPORT_COMPILE_COMMANDS=ON > /dev/null
+
+build: configure
+	@cmake --build $(BUILD_DIR) -j $(JOBS)
+
+test: build
+	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+bench: configure
+	@cmake --build $(BUILD_DIR) -j $(JOBS) --target georeg_bench
+	@$(BUILD_DIR)/bench/georeg_bench --data $(GEOREG_DATA)
+
+clean:
+	rm -rf $(BUILD_DIR)

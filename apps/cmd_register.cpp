@@ -1,0 +1,123 @@
+#include "apps/commands.hpp"
+
+#include "io/error.hpp"
+#include "io/matrix_text.hpp"
+#include "io/point_cloud_io.hpp"
+#include "pipeline/registration_report.hpp"
+#include "registration/registration.hpp"
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+
+namespace georeg::apps {
+
+namespace {
+struct RegisterArgs {
+  std::string source, target, out, init, aligned;
+  std::string method = "gicp";
+  std::string kernel = "none";
+  std::string optimizer = "lm";
+  registration::RegistrationOptions options;
+  bool quiet = false;
+};
+
+io::PointCloud load_cloud(const std::string& path, const char* role) {
+  io::PointCloud cloud = io::read_point_cloud(path);
+  std::size_t finite = 0;
+  for (const auto& p : cloud.points) finite += p.allFinite() ? 1 : 0;
+  if (finite == 0) {
+    throw io::InputError(path, "", std::string(role) + " cloud has no finite points (" +
+                                       std::to_string(cloud.size()) + " points read)");
+  }
+  return cloud;
+}
+
+int run_register(RegisterArgs& a) {
+  try {
+    a.options.method = registration::parse_method(a.method);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--method: ") + e.what());
+  }
+  try {
+    a.options.kernel.type = registration::parse_kernel(a.kernel);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--kernel: ") + e.what());
+  }
+  if (a.optimizer == "gn") {
+    a.options.optimizer = registration::Optimizer::GaussNewton;
+  } else if (a.optimizer == "lm") {
+    a.options.optimizer = registration::Optimizer::LevenbergMarquardt;
+  } else {
+    throw std::invalid_argument("--optimizer: unknown optimizer '" + a.optimizer + "' (expected gn or lm)");
+  }
+  if (const std::string why = a.options.validate(); !why.empty()) {
+    throw std::invalid_argument("options: " + why);
+  }
+
+  const Eigen::Isometry3d init = a.init.empty() ? Eigen::Isometry3d::Identity() : io::read_transform_text(a.init);
+  const io::PointCloud source = load_cloud(a.source, "source");
+  const io::PointCloud target = load_cloud(a.target, "target");
+
+  const registration::RegistrationResult result = registration::register_clouds(source, target, init, a.options);
+
+  // Everything that can fail is done before the first output is committed.
+  nlohmann::json j = pipeline::registration_json(result, a.options);
+  j["source"] = a.source;
+  j["target"] = a.target;
+  std::unique_ptr<io::PointCloud> aligned;
+  if (!a.aligned.empty()) {
+    aligned = std::make_unique<io::PointCloud>(source);
+    for (auto& p : aligned->points) p = result.T_target_source * p;
+    for (auto& n : aligned->normals) n = result.T_target_source.linear() * n;
+    io::write_point_cloud(a.aligned, *aligned);
+  }
+  try {
+    pipeline::write_json_file(a.out, j);
+  } catch (...) {
+    if (!a.aligned.empty()) std::remove(a.aligned.c_str());
+    throw;
+  }
+
+  if (!a.quiet) {
+    std::cout << "georeg register (" << registration::method_name(a.options.method) << "): "
+              << result.brief_report() << "\n";
+    const Eigen::Vector3d t = result.T_target_source.translation();
+    const double angle_deg = Eigen::AngleAxisd(result.T_target_source.linear()).angle() * 180.0 / M_PI;
+    std::printf("  T_target_source: rotation %.4f deg, translation (%.4f, %.4f, %.4f) m\n", angle_deg,
+                t.x(), t.y(), t.z());
+    double total = 0.0;
+    for (const auto& st : result.timing_ms) total += st.second;
+    std::printf("  time %.1f ms; wrote %s\n", total, a.out.c_str());
+    if (!result.converged) std::cout << "  warning: not converged: " << result.message << "\n";
+  }
+  return 0;
+}
+}  // namespace
+
+void add_register_command(CLI::App& app, Command& run) {
+  auto args = std::make_shared<RegisterArgs>();
+  CLI::App* cmd = app.add_subcommand("register", "Pairwise fine registration of a source onto a target cloud");
+  auto& o = args->options;
+  cmd->add_option("--source", args->source, "Source cloud (moved onto the target): .pcd .ply .bin .3d .xyz .csv")->required();
+  cmd->add_option("--target", args->target, "Target cloud (fixed)")->required();
+  cmd->add_option("--out", args->out, "Result JSON (T_target_source, quality, information, timing)")->required();
+  cmd->add_option("--method", args->method, "icp | plane | gicp | ndt")->capture_default_str();
+  cmd->add_option("--voxel", o.voxel_size, "Voxel-grid edge for downsampling [m], 0 = none")->capture_default_str();
+  cmd->add_option("--max-corr", o.max_correspondence_distance, "Final correspondence gate [m]")->capture_default_str();
+  cmd->add_option("--gate-factor", o.initial_gate_factor, "Coarse-to-fine: initial gate = factor x max-corr (1 = off)")->capture_default_str();
+  cmd->add_option("--neighbors", o.num_neighbors, "k for covariances and normals")->capture_default_str();
+  cmd->add_option("--ndt-resolution", o.ndt_resolution, "NDT cell edge [m]")->capture_default_str();
+  cmd->add_option("--kernel", args->kernel, "Robust kernel: none | huber | cauchy | geman-mcclure")->capture_default_str();
+  cmd->add_option("--kernel-scale", o.kernel.scale, "Kernel scale (residual units: m, or Mahalanobis for gicp)")->capture_default_str();
+  cmd->add_option("--optimizer", args->optimizer, "gn (Gauss-Newton) | lm (Levenberg-Marquardt)")->capture_default_str();
+  cmd->add_option("--max-iterations", o.max_iterations, "Iteration budget")->capture_default_str();
+  cmd->add_option("--init", args->init, "Initial T_target_source: 4x4 text matrix, row-major");
+  cmd->add_option("--threads", o.threads, "Worker threads (results identical for any count)")->capture_default_str();
+  cmd->add_option("--aligned", args->aligned, "Write the source transformed by the result (format by extension)");
+  cmd->add_flag("--quiet", args->quiet, "No summary on stdout");
+  cmd->callback([&run, args]() { run = [args]() { return run_register(*args); }; });
+}
+
+}  // namespace georeg::apps

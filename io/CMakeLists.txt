@@ -1,0 +1,20 @@
+add_library(georeg_io
+  point_cloud.cpp
+  atomic_file.cpp
+  point_cloud_io.cpp
+  matrix_text.cpp
+  binary_field.cpp
+  cloud_fields.cpp
+  coordinate_precision.cpp
+  file_buffer.cpp
+  kitti_bin.cpp
+  lzf.cpp
+  pcd.cpp
+  ply.cpp
+  text_parse.cpp
+  uos_3d.cpp
+  xyz_text.cpp
+)
+add_library(georeg::io ALIAS georeg_io)
+target_include_directories(georeg_io PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(georeg_io PUBLIC Eigen3::Eigen)

@@ -1,0 +1,68 @@
+#include "pipeline/registration_report.hpp"
+
+#include "io/atomic_file.hpp"
+
+namespace georeg::pipeline {
+
+namespace {
+template <typename Matrix>
+nlohmann::json matrix_json(const Matrix& M) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < M.rows(); ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int c = 0; c < M.cols(); ++c) row.push_back(M(r, c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+}  // namespace
+
+nlohmann::json registration_json(const registration::RegistrationResult& r,
+                                 const registration::RegistrationOptions& o) {
+  nlohmann::json j;
+  j["T_target_source"] = matrix_json(r.T_target_source.matrix());
+  j["converged"] = r.converged;
+  j["termination"] = registration::termination_name(r.termination);
+  j["message"] = r.message;
+  j["iterations"] = r.iterations;
+  j["fitness"] = r.fitness;
+  j["inlier_rmse"] = r.inlier_rmse;
+  j["num_inliers"] = r.num_inliers;
+  j["final_cost"] = r.final_cost;
+  j["information"] = matrix_json(r.information);
+  j["covariance"] = matrix_json(r.covariance);
+  j["sigma0"] = r.sigma0;
+  j["degeneracy_ratio"] = r.degeneracy_ratio;
+  j["degenerate"] = r.degenerate;
+  j["origin"] = {r.origin.x(), r.origin.y(), r.origin.z()};
+  nlohmann::json timing = nlohmann::json::object();
+  double total = 0.0;
+  for (const auto& [stage, ms] : r.timing_ms) {
+    timing[stage] = ms;
+    total += ms;
+  }
+  timing["total"] = total;
+  j["timing_ms"] = timing;
+  j["options"] = {
+      {"method", registration::method_name(o.method)},
+      {"optimizer", o.optimizer == registration::Optimizer::GaussNewton ? "gn" : "lm"},
+      {"voxel_size", o.voxel_size},
+      {"max_correspondence_distance", o.max_correspondence_distance},
+      {"initial_gate_factor", o.initial_gate_factor},
+      {"num_neighbors", o.num_neighbors},
+      {"ndt_resolution", o.ndt_resolution},
+      {"kernel", registration::kernel_name(o.kernel.type)},
+      {"kernel_scale", o.kernel.scale},
+      {"max_iterations", o.max_iterations},
+      {"threads", o.threads},
+  };
+  return j;
+}
+
+void write_json_file(const std::string& path, const nlohmann::json& j) {
+  io::AtomicFile file(path);
+  file.stream() << j.dump(2) << '\n';
+  file.commit();
+}
+
+}  // namespace georeg::pipeline

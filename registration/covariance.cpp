@@ -1,0 +1,66 @@
+#include "registration/covariance.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <stdexcept>
+
+namespace georeg::registration {
+
+std::vector<Eigen::Matrix3d> estimate_covariances(const std::vector<Eigen::Vector3d>& points,
+                                                  const KdTree& tree,
+                                                  const CovarianceOptions& options) {
+  if (options.num_neighbors < 3) {
+    throw std::invalid_argument("CovarianceOptions.num_neighbors must be >= 3");
+  }
+  const std::size_t n = points.size();
+  const std::size_t k = static_cast<std::size_t>(options.num_neighbors);
+  std::vector<Eigen::Matrix3d> covs(n);
+  const Eigen::Vector3d regularised(options.plane_epsilon, 1.0, 1.0);
+
+#pragma omp parallel num_threads(options.threads)
+  {
+    std::vector<std::uint32_t> idx(k);
+    std::vector<double> d2(k);
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t found = tree.knn(points[i], k, idx.data(), d2.data());
+      if (found < 3) {
+        covs[i] = Eigen::Matrix3d::Identity();
+        continue;
+      }
+      // Centred sums about the query point keep precision at UTM-scale coordinates.
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      Eigen::Matrix3d sum_sq = Eigen::Matrix3d::Zero();
+      for (std::size_t j = 0; j < found; ++j) {
+        const Eigen::Vector3d d = points[idx[j]] - points[i];
+        sum += d;
+        sum_sq.noalias() += d * d.transpose();
+      }
+      const Eigen::Vector3d mean = sum / static_cast<double>(found);
+      const Eigen::Matrix3d cov = sum_sq / static_cast<double>(found) - mean * mean.transpose();
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+      eig.computeDirect(cov);
+      const Eigen::Matrix3d& U = eig.eigenvectors();  // eigenvalues ascending
+      covs[i] = U * regularised.asDiagonal() * U.transpose();
+    }
+  }
+  return covs;
+}
+
+std::vector<Eigen::Vector3d> normals_from_covariances(const std::vector<Eigen::Vector3d>& points,
+                                                      const std::vector<Eigen::Matrix3d>& covs,
+                                                      const Eigen::Vector3d& viewpoint,
+                                                      int threads) {
+  std::vector<Eigen::Vector3d> normals(covs.size());
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::size_t i = 0; i < covs.size(); ++i) {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+    eig.computeDirect(covs[i]);
+    Eigen::Vector3d nrm = eig.eigenvectors().col(0);
+    if (nrm.dot(viewpoint - points[i]) < 0.0) nrm = -nrm;
+    normals[i] = nrm;
+  }
+  return normals;
+}
+
+}  // namespace georeg::registration

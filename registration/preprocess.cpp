@@ -1,0 +1,113 @@
+#include "registration/preprocess.hpp"
+
+#include "registration/kdtree.hpp"
+#include "registration/voxel_hash.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+namespace georeg::registration {
+
+io::PointCloud voxel_downsample(const io::PointCloud& cloud, double voxel) {
+  if (!(voxel > 0.0) || !std::isfinite(voxel)) {
+    throw std::invalid_argument("voxel_downsample: voxel size must be positive and finite, got " +
+                                std::to_string(voxel));
+  }
+  const double inv = 1.0 / voxel;
+  const bool with_intensity = cloud.has_intensity();
+  const bool with_time = cloud.has_time();
+
+  // Scanner data typically has several points per voxel; the table grows (rarely) if not. The
+  // accumulators are reserved once for the worst case so they never reallocate.
+  VoxelHash hash(cloud.size() / 8 + 16);
+  std::vector<Eigen::Vector3d> sum;
+  std::vector<double> intensity_sum, time_sum;
+  std::vector<std::uint32_t> count;
+  sum.reserve(cloud.size());
+  count.reserve(cloud.size());
+  if (with_intensity) intensity_sum.reserve(cloud.size());
+  if (with_time) time_sum.reserve(cloud.size());
+
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const Eigen::Vector3d& p = cloud.points[i];
+    if (!p.allFinite()) continue;
+    bool inserted = false;
+    const std::uint32_t v = hash.insert(voxel_key(p, inv), inserted);
+    if (inserted) {
+      sum.push_back(Eigen::Vector3d::Zero());
+      count.push_back(0);
+      if (with_intensity) intensity_sum.push_back(0.0);
+      if (with_time) time_sum.push_back(0.0);
+    }
+    sum[v] += p;
+    ++count[v];
+    if (with_intensity) intensity_sum[v] += cloud.intensity[i];
+    if (with_time) time_sum[v] += cloud.time[i];
+  }
+
+  io::PointCloud out;
+  out.points.resize(sum.size());
+  for (std::size_t v = 0; v < sum.size(); ++v) out.points[v] = sum[v] / count[v];
+  if (with_intensity) {
+    out.intensity.resize(sum.size());
+    for (std::size_t v = 0; v < sum.size(); ++v)
+      out.intensity[v] = static_cast<float>(intensity_sum[v] / count[v]);
+  }
+  if (with_time) {
+    out.time.resize(sum.size());
+    for (std::size_t v = 0; v < sum.size(); ++v) out.time[v] = time_sum[v] / count[v];
+  }
+  return out;
+}
+
+io::PointCloud range_crop(const io::PointCloud& cloud, double min_range, double max_range,
+                          const Eigen::Vector3d& origin) {
+  if (!(min_range >= 0.0) || !(max_range > min_range)) {
+    throw std::invalid_argument("range_crop: need 0 <= min_range < max_range");
+  }
+  const double lo = min_range * min_range, hi = max_range * max_range;
+  std::vector<std::size_t> keep;
+  keep.reserve(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const double d2 = (cloud.points[i] - origin).squaredNorm();
+    if (d2 >= lo && d2 <= hi) keep.push_back(i);
+  }
+  return cloud.select(keep);
+}
+
+io::PointCloud remove_statistical_outliers(const io::PointCloud& cloud, int k, double std_ratio,
+                                           int threads) {
+  if (k < 1) throw std::invalid_argument("remove_statistical_outliers: k must be >= 1");
+  const std::size_t n = cloud.size();
+  if (n <= static_cast<std::size_t>(k)) return cloud;
+  KdTree tree(cloud.points);
+  std::vector<double> mean_dist(n);
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<std::uint32_t> idx(k + 1);
+    std::vector<double> d2(k + 1);
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t found = tree.knn(cloud.points[i], k + 1, idx.data(), d2.data());
+      double s = 0.0;
+      for (std::size_t j = 1; j < found; ++j) s += std::sqrt(d2[j]);  // j = 0 is the point itself
+      mean_dist[i] = found > 1 ? s / static_cast<double>(found - 1) : 0.0;
+    }
+  }
+  double mean = 0.0;
+  for (double d : mean_dist) mean += d;
+  mean /= static_cast<double>(n);
+  double var = 0.0;
+  for (double d : mean_dist) var += (d - mean) * (d - mean);
+  const double stddev = std::sqrt(var / static_cast<double>(n - 1));
+  const double limit = mean + std_ratio * stddev;
+  std::vector<std::size_t> keep;
+  keep.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (mean_dist[i] <= limit) keep.push_back(i);
+  }
+  return cloud.select(keep);
+}
+
+}  // namespace georeg::registration

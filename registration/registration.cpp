@@ -1,0 +1,353 @@
+#include "registration/registration.hpp"
+
+#include "registration/covariance.hpp"
+#include "registration/gicp_factor.hpp"
+#include "registration/icp_factor.hpp"
+#include "registration/kdtree.hpp"
+#include "registration/ndt_factor.hpp"
+#include "registration/ndt_map.hpp"
+#include "registration/plane_factor.hpp"
+#include "registration/preprocess.hpp"
+#include "registration/reduction.hpp"
+#include "registration/stability.hpp"
+
+#include <Eigen/Cholesky>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+
+namespace georeg::registration {
+
+Method parse_method(const std::string& name) {
+  if (name == "icp") return Method::PointToPoint;
+  if (name == "plane") return Method::PointToPlane;
+  if (name == "gicp") return Method::GICP;
+  if (name == "ndt") return Method::NDT;
+  throw std::invalid_argument("unknown method '" + name + "' (expected icp, plane, gicp or ndt)");
+}
+
+const char* method_name(Method m) {
+  switch (m) {
+    case Method::PointToPoint: return "icp";
+    case Method::PointToPlane: return "plane";
+    case Method::GICP: return "gicp";
+    case Method::NDT: return "ndt";
+  }
+  return "?";
+}
+
+std::string RegistrationOptions::validate() const {
+  auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
+  if (!(voxel_size >= 0.0) || !std::isfinite(voxel_size)) return "voxel_size must be >= 0 [m]";
+  if (!positive(max_correspondence_distance)) return "max_correspondence_distance must be > 0 [m]";
+  if (!(initial_gate_factor >= 1.0)) return "initial_gate_factor must be >= 1";
+  if (!(gate_decay > 0.0 && gate_decay <= 1.0)) return "gate_decay must be in (0, 1]";
+  if (num_neighbors < 3) return "num_neighbors must be >= 3";
+  if (!positive(ndt_resolution)) return "ndt_resolution must be > 0 [m]";
+  if (!(ndt_outlier_ratio > 0.0 && ndt_outlier_ratio < 1.0)) return "ndt_outlier_ratio must be in (0, 1)";
+  if (!positive(kernel.scale)) return "kernel.scale must be > 0";
+  if (max_iterations < 1) return "max_iterations must be >= 1";
+  if (!positive(rotation_eps)) return "rotation_eps must be > 0 [rad]";
+  if (!positive(translation_eps)) return "translation_eps must be > 0 [m]";
+  if (!(degeneracy_threshold >= 0.0)) return "degeneracy_threshold must be >= 0";
+  if (threads < 1) return "threads must be >= 1";
+  if (pyramid_levels < 1 || pyramid_levels > 6) return "pyramid_levels must be in 1..6";
+  return {};
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+class StageTimer {
+ public:
+  explicit StageTimer(RegistrationResult& r) : result_(r), start_(Clock::now()) {}
+  void lap(const char* stage) {
+    const auto now = Clock::now();
+    result_.timing_ms.emplace_back(stage, std::chrono::duration<double, std::milli>(now - start_).count());
+    start_ = now;
+  }
+
+ private:
+  RegistrationResult& result_;
+  Clock::time_point start_;
+};
+
+/// Origin of the local frame: the target centroid rounded to 100 m, so clouds that differ by a
+/// shift of whole 100 m (UTM offsets) give identical local coordinates and identical voxel grids.
+Eigen::Vector3d local_origin(const io::PointCloud& cloud) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  std::size_t n = 0;
+  for (const auto& p : cloud.points) {
+    if (!p.allFinite()) continue;
+    sum += p;
+    ++n;
+  }
+  if (n == 0) return Eigen::Vector3d::Zero();
+  return ((sum / static_cast<double>(n)) / 100.0).array().round() * 100.0;
+}
+
+/// Finite points shifted to the local frame.
+std::vector<Eigen::Vector3d> local_points(const io::PointCloud& cloud, const Eigen::Vector3d& origin) {
+  std::vector<Eigen::Vector3d> local;
+  local.reserve(cloud.size());
+  for (const auto& p : cloud.points) {
+    if (p.allFinite()) local.push_back(p - origin);
+  }
+  return local;
+}
+
+std::vector<Eigen::Vector3d> downsampled(std::vector<Eigen::Vector3d> points, double voxel) {
+  if (voxel <= 0.0) return points;
+  io::PointCloud cloud;
+  cloud.points = std::move(points);
+  return voxel_downsample(cloud, voxel).points;
+}
+
+/// Gauss-Newton / Levenberg-Marquardt over one factor type. Each iteration linearises with fresh
+/// correspondences at the current gate; a damped step is accepted if it lowers the cost of those
+/// same correspondences (the objective the step was computed for), so acceptance stays meaningful
+/// while correspondences and the gate change between iterations.
+template <typename Factor>
+Eigen::Isometry3d optimise(const Factor& factor, const std::vector<Eigen::Vector3d>& source,
+                           Eigen::Isometry3d T, const RegistrationOptions& opt, bool use_gate_schedule,
+                           RegistrationResult& result, LinearSystem& final_system,
+                           const IterationCallback& on_iteration) {
+  BlockReducer reducer(source.size(), opt.threads);
+  const double final_gate = opt.max_correspondence_distance;
+  double gate = use_gate_schedule ? final_gate * opt.initial_gate_factor : final_gate;
+  auto linearize = [&](const Eigen::Isometry3d& pose, double g) {
+    const double max_sq = g * g;
+    LinearSystem sys = reducer.reduce([&](std::size_t i, LinearSystem& s) {
+      factor.add(pose, source[i], i, max_sq, opt.kernel, s);
+    });
+    sys.to_right_perturbation(pose.linear());
+    return sys;
+  };
+  auto cost_at = [&](const Eigen::Isometry3d& pose) {
+    return reducer.sum([&](std::size_t i) { return factor.cost(pose, source[i], i, opt.kernel); });
+  };
+
+  LinearSystem current = linearize(T, gate);
+  const bool damped = opt.optimizer == Optimizer::LevenbergMarquardt;
+  double lambda = 1e-6;
+  result.termination = Termination::MaxIterations;
+  int it = 0;
+  for (; it < opt.max_iterations; ++it) {
+    if (current.inliers < 6) {
+      result.termination = Termination::TooFewCorrespondences;
+      break;
+    }
+    if (on_iteration) on_iteration(it, gate, current.cost, current.inliers);
+
+    Vector6d delta = Vector6d::Zero();
+    bool accepted = false;
+    for (int trial = 0; trial < 12; ++trial) {
+      Matrix6d A = current.H;
+      A.diagonal() += (damped ? lambda : 1e-12) * current.H.diagonal().cwiseMax(1e-12);
+      delta = -A.ldlt().solve(current.b);
+      if (!delta.allFinite()) break;
+      if (!damped || cost_at(T * se3_exp(delta)) <= current.cost) {
+        accepted = true;
+        lambda = std::max(lambda * 0.1, 1e-12);
+        break;
+      }
+      lambda *= 10.0;
+    }
+    if (!accepted) {
+      // No damped step lowers the cost of the current correspondences: T is stationary for them.
+      result.termination = gate <= final_gate ? Termination::Converged : Termination::MaxIterations;
+      if (gate <= final_gate) {
+        ++it;
+        break;
+      }
+      delta.setZero();
+    }
+    T = T * se3_exp(delta);
+    const bool at_final_gate = gate <= final_gate;
+    gate = std::max(final_gate, gate * opt.gate_decay);
+    current = linearize(T, gate);
+    if (at_final_gate && delta.head<3>().norm() < opt.rotation_eps && delta.tail<3>().norm() < opt.translation_eps) {
+      result.termination = Termination::Converged;
+      ++it;
+      break;
+    }
+  }
+  result.iterations = it;
+  result.final_cost = current.cost;
+  final_system = current;
+  return T;
+}
+
+/// Everything one pyramid level registers with: downsampled clouds in the local frame and the
+/// neighbour structures and covariances its method needs.
+struct LevelData {
+  std::vector<Eigen::Vector3d> source, target;
+  std::unique_ptr<KdTree> target_tree;
+  std::vector<Eigen::Matrix3d> target_covs, source_covs;
+  std::vector<Eigen::Vector3d> target_normals;
+  std::unique_ptr<NdtMap> ndt;
+};
+
+struct LevelParams {
+  double voxel, gate, ndt_resolution;
+};
+
+void prepare_level(LevelData& d, const RegistrationOptions& opt, const LevelParams& lp,
+                   const std::vector<Eigen::Vector3d>& source_full, const std::vector<Eigen::Vector3d>& target_full,
+                   StageTimer& timer) {
+  d.source = downsampled(source_full, lp.voxel);
+  d.target = downsampled(target_full, lp.voxel);
+  timer.lap("downsample");
+  CovarianceOptions cov_opt;
+  cov_opt.num_neighbors = opt.num_neighbors;
+  cov_opt.threads = opt.threads;
+  if (opt.method == Method::NDT) {
+    // NDT models the target by cell statistics, best estimated from every target point
+    // (Magnusson 2009 builds cells from the full reference scan).
+    d.ndt = std::make_unique<NdtMap>(target_full, lp.ndt_resolution);
+  } else {
+    d.target_tree = std::make_unique<KdTree>(d.target);
+  }
+  if (opt.method == Method::PointToPlane || opt.method == Method::GICP) {
+    d.target_covs = estimate_covariances(d.target, *d.target_tree, cov_opt);
+  }
+  if (opt.method == Method::PointToPlane) {
+    d.target_normals = normals_from_covariances(d.target, d.target_covs, Eigen::Vector3d::Zero(), opt.threads);
+  }
+  if (opt.method == Method::GICP) {
+    KdTree source_tree(d.source);
+    d.source_covs = estimate_covariances(d.source, source_tree, cov_opt);
+  }
+  timer.lap("preprocess");
+}
+
+Eigen::Isometry3d optimise_level(const LevelData& d, const RegistrationOptions& level_opt, const Eigen::Isometry3d& T0,
+                                 RegistrationResult& result, LinearSystem& final_system,
+                                 const IterationCallback& on_iteration) {
+  std::vector<std::uint32_t> hints(d.source.size(), KdTree::kNoHint);
+  std::vector<std::uint32_t> matches(d.source.size(), KdTree::kNoHint);
+  switch (level_opt.method) {
+    case Method::PointToPoint:
+      return optimise(IcpFactor{*d.target_tree, hints.data(), matches.data()}, d.source, T0, level_opt, true, result,
+                      final_system, on_iteration);
+    case Method::PointToPlane:
+      return optimise(PlaneFactor{*d.target_tree, hints.data(), matches.data(), d.target_normals}, d.source, T0,
+                      level_opt, true, result, final_system, on_iteration);
+    case Method::GICP:
+      return optimise(GicpFactor{*d.target_tree, hints.data(), matches.data(), d.target_covs, d.source_covs},
+                      d.source, T0, level_opt, true, result, final_system, on_iteration);
+    case Method::NDT:
+      return optimise(NdtFactor{*d.ndt, NdtConstants(level_opt.ndt_resolution, level_opt.ndt_outlier_ratio)},
+                      d.source, T0, level_opt, false, result, final_system, on_iteration);
+  }
+  return T0;
+}
+
+}  // namespace
+
+RegistrationResult register_clouds(const io::PointCloud& source_cloud, const io::PointCloud& target_cloud,
+                                   const Eigen::Isometry3d& init_T_target_source,
+                                   const RegistrationOptions& opt, const IterationCallback& on_iteration) {
+  if (const std::string why = opt.validate(); !why.empty()) {
+    throw std::invalid_argument("RegistrationOptions: " + why);
+  }
+  RegistrationResult result;
+  result.T_target_source = init_T_target_source;
+  StageTimer timer(result);
+
+  const Eigen::Vector3d origin = local_origin(target_cloud);
+  result.origin = origin;
+  Eigen::Isometry3d shift = Eigen::Isometry3d::Identity();
+  shift.translation() = origin;
+  const std::vector<Eigen::Vector3d> source_full = local_points(source_cloud, origin);
+  const std::vector<Eigen::Vector3d> target_full = local_points(target_cloud, origin);
+
+  // Coarse-to-fine pyramid: level l uses 2^l times the voxel, gate and NDT cell; the finest level
+  // (l = 0) is the one the options describe and the one the result reports on.
+  Eigen::Isometry3d T_local = shift.inverse() * init_T_target_source * shift;
+  LevelData level;
+  LinearSystem final_system;
+  int total_iterations = 0;
+  const int levels = opt.voxel_size > 0.0 ? opt.pyramid_levels : 1;
+  for (int l = levels - 1; l >= 0; --l) {
+    const double scale = std::ldexp(1.0, l);
+    const LevelParams lp{opt.voxel_size * scale, opt.max_correspondence_distance * scale, opt.ndt_resolution * scale};
+    level = LevelData{};
+    prepare_level(level, opt, lp, source_full, target_full, timer);
+
+    constexpr std::size_t kMinPoints = 10;
+    if (level.source.size() < kMinPoints || level.target.size() < kMinPoints) {
+      if (l > 0) continue;  // a coarse level may empty a small cloud; the finer ones decide
+      result.termination = Termination::InsufficientPoints;
+      result.message = "need at least 10 finite points after downsampling (source " +
+                       std::to_string(level.source.size()) + ", target " + std::to_string(level.target.size()) + ")";
+      return result;
+    }
+    RegistrationOptions level_opt = opt;
+    level_opt.max_correspondence_distance = lp.gate;
+    level_opt.ndt_resolution = lp.ndt_resolution;
+    // Below the coarsest level the pose is already within the level's gate: no gate schedule.
+    if (l < levels - 1) level_opt.initial_gate_factor = 1.0;
+    T_local = optimise_level(level, level_opt, T_local, result, final_system, on_iteration);
+    total_iterations += result.iterations;
+    timer.lap("optimize");
+    if (result.termination == Termination::TooFewCorrespondences) break;
+  }
+  result.iterations = total_iterations;
+
+  // Quality, measured alike for every method at the finest level.
+  if (!level.target_tree) level.target_tree = std::make_unique<KdTree>(level.target);
+  const QualityFigures q = evaluate_alignment(level.source, *level.target_tree, T_local, opt.max_correspondence_distance,
+                                              level.target_covs, opt.num_neighbors, opt.threads);
+  result.num_inliers = q.num_inliers;
+  result.fitness = q.fitness;
+  result.inlier_rmse = q.inlier_rmse;
+  result.degeneracy_ratio = q.degeneracy_ratio;
+  result.degenerate = q.degeneracy_ratio < opt.degeneracy_threshold;
+
+  const int residual_dim = opt.method == Method::PointToPlane ? 1 : 3;
+  result.information = final_system.H;
+  const double redundancy = static_cast<double>(final_system.inliers) * residual_dim - 6.0;
+  if (opt.method != Method::NDT && redundancy > 0.0) {
+    result.sigma0 = std::sqrt(2.0 * final_system.cost / redundancy);  // cost = sum rho = 0.5 sum r^2
+  } else if (opt.method == Method::NDT && q.num_inliers > 6) {
+    result.sigma0 = q.inlier_rmse;  // NDT's score has no unit weight; use the Euclidean RMSE
+  }
+  if (!result.degenerate) {
+    Eigen::LDLT<Matrix6d> ldlt(result.information);
+    if (ldlt.info() == Eigen::Success && ldlt.isPositive()) {
+      result.covariance = result.sigma0 * result.sigma0 * ldlt.solve(Matrix6d::Identity());
+    }
+  }
+  result.T_target_source = shift * T_local * shift.inverse();
+
+  if (result.termination == Termination::Converged && result.degenerate) {
+    result.termination = Termination::Degenerate;
+  }
+  result.converged = result.termination == Termination::Converged;
+  switch (result.termination) {
+    case Termination::Converged:
+      result.message = "pose increment below rotation_eps and translation_eps";
+      break;
+    case Termination::MaxIterations:
+      result.message = "stopped after max_iterations without the increment falling below the eps";
+      break;
+    case Termination::TooFewCorrespondences:
+      result.message = "fewer than 6 correspondences within the gate: no overlap at this pose";
+      break;
+    case Termination::Degenerate:
+      result.message = "geometry leaves a direction unconstrained (degeneracy ratio " +
+                       std::to_string(result.degeneracy_ratio) + ")";
+      break;
+    case Termination::InsufficientPoints:
+      break;
+  }
+  timer.lap("evaluate");
+  return result;
+}
+
+}  // namespace georeg::registration

@@ -1,0 +1,1 @@
+# CLI tests run the built binary (see cli_tests.sh).

@@ -1,0 +1,11 @@
+georeg_add_test(test_io
+  SOURCES
+    test_pcd.cpp
+    test_ply.cpp
+    test_kitti_bin.cpp
+    test_uos_3d.cpp
+    test_xyz_text.cpp
+    test_lzf.cpp
+    test_round_trip.cpp
+    test_bad_input.cpp
+  LIBS georeg::io)

@@ -1,0 +1,2 @@
+georeg_add_test(test_registration_units SOURCES test_registration_units.cpp LIBS georeg::registration)
+georeg_add_test(test_registration_real SOURCES test_registration_real.cpp LIBS georeg::registration georeg::io)

@@ -1,0 +1,199 @@
+// Fine registration on real recorded data against its reference poses (see each data folder's
+// README): the HDL-32E pair, the Stanford bunny and the 3DMatch pair, plus UTM-scale coordinates.
+
+#include "io/matrix_text.hpp"
+#include "io/point_cloud_io.hpp"
+#include "registration/registration.hpp"
+#include "test_data.hpp"
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace georeg;
+using namespace georeg::registration;
+
+namespace {
+
+struct Pair {
+  io::PointCloud source, target;
+  Eigen::Isometry3d T_target_source;  // reference
+};
+
+const Pair& hdl32() {
+  static const Pair p = [] {
+    const std::string dir = test::data_path("pointclouds/hdl32_lidar_pair_koide/small_gicp/");
+    return Pair{io::read_point_cloud(dir + "source.ply"), io::read_point_cloud(dir + "target.ply"),
+                io::read_transform_text(dir + "T_target_source.txt")};
+  }();
+  return p;
+}
+
+io::PointCloud translated(const io::PointCloud& c, const Eigen::Vector3d& t) {
+  io::PointCloud out = c;
+  for (auto& p : out.points) p += t;
+  return out;
+}
+
+RegistrationOptions lidar_options(Method m) {
+  RegistrationOptions opt;  // defaults are tuned for vehicle LiDAR: 0.25 m voxels, 1 m gate
+  opt.method = m;
+  return opt;
+}
+
+}  // namespace
+
+class Hdl32FromIdentity : public ::testing::TestWithParam<Method> {};
+
+TEST_P(Hdl32FromIdentity, EndsWithin1DegAnd5cmOfReference) {
+  const Pair& p = hdl32();
+  const RegistrationResult r =
+      register_clouds(p.source, p.target, Eigen::Isometry3d::Identity(), lidar_options(GetParam()));
+  const test::PoseError e = test::pose_error(r.T_target_source, p.T_target_source);
+  RecordProperty("rotation_error_deg", std::to_string(e.rotation_deg));
+  RecordProperty("translation_error_m", std::to_string(e.translation_m));
+  EXPECT_TRUE(r.converged) << r.message;
+  EXPECT_FALSE(r.degenerate);
+  EXPECT_LT(e.rotation_deg, 1.0) << method_name(GetParam());
+  EXPECT_LT(e.translation_m, 0.05) << method_name(GetParam());
+  EXPECT_GT(r.fitness, 0.9);
+  // The a posteriori covariance is positive and small for this well-constrained scene.
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_GT(r.covariance(k, k), 0.0);
+    EXPECT_LT(std::sqrt(r.covariance(k, k)), k < 3 ? 0.01 : 0.05) << "parameter " << k;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, Hdl32FromIdentity,
+                         ::testing::Values(Method::PointToPoint, Method::PointToPlane, Method::GICP, Method::NDT),
+                         [](const auto& info) { return std::string(method_name(info.param)); });
+
+TEST(Hdl32, GicpFromHundredSeededStartsWithin1mAnd15Deg) {
+  const Pair& p = hdl32();
+  std::mt19937 rng(20261214);
+  int ok = 0;
+  const int runs = 100;
+  for (int k = 0; k < runs; ++k) {
+    const Eigen::Isometry3d init = p.T_target_source * test::random_perturbation(rng, 15.0, 1.0);
+    const RegistrationResult r = register_clouds(p.source, p.target, init, lidar_options(Method::GICP));
+    const test::PoseError e = test::pose_error(r.T_target_source, p.T_target_source);
+    if (e.rotation_deg < 1.0 && e.translation_m < 0.05) ++ok;
+  }
+  RecordProperty("success_rate", std::to_string(ok) + "/" + std::to_string(runs));
+  EXPECT_GE(ok, 95);
+}
+
+TEST(Hdl32, PyramidConvergesFromFarStartsWhereSingleLevelFails) {
+  // PCL and small_gicp GICP succeed in <= 25 % of starts within +-5 m / +-30 deg (issue figures).
+  const Pair& p = hdl32();
+  std::mt19937 rng(7);
+  int ok_pyramid = 0, ok_single = 0;
+  const int runs = 40;
+  for (int k = 0; k < runs; ++k) {
+    const Eigen::Isometry3d init = p.T_target_source * test::random_perturbation(rng, 30.0, 5.0);
+    RegistrationOptions opt = lidar_options(Method::GICP);
+    const RegistrationResult pyramid = register_clouds(p.source, p.target, init, opt);
+    opt.pyramid_levels = 1;
+    const RegistrationResult single = register_clouds(p.source, p.target, init, opt);
+    const test::PoseError ep = test::pose_error(pyramid.T_target_source, p.T_target_source);
+    const test::PoseError es = test::pose_error(single.T_target_source, p.T_target_source);
+    ok_pyramid += ep.rotation_deg < 1.0 && ep.translation_m < 0.05;
+    ok_single += es.rotation_deg < 1.0 && es.translation_m < 0.05;
+  }
+  RecordProperty("pyramid_success", std::to_string(ok_pyramid) + "/" + std::to_string(runs));
+  RecordProperty("single_level_success", std::to_string(ok_single) + "/" + std::to_string(runs));
+  EXPECT_GE(ok_pyramid, 38);
+  EXPECT_GT(ok_pyramid, ok_single);
+}
+
+TEST(Hdl32, UtmScaleCoordinatesGiveTheSameRelativeTransform) {
+  const Pair& p = hdl32();
+  const Eigen::Vector3d offset(500000.0, 5400000.0, 300.0);
+  for (Method m : {Method::GICP, Method::NDT, Method::PointToPlane}) {
+    const RegistrationOptions opt = lidar_options(m);
+    const RegistrationResult local = register_clouds(p.source, p.target, Eigen::Isometry3d::Identity(), opt);
+    const RegistrationResult utm = register_clouds(translated(p.source, offset), translated(p.target, offset),
+                                                   Eigen::Isometry3d::Identity(), opt);
+    Eigen::Isometry3d shift = Eigen::Isometry3d::Identity();
+    shift.translation() = offset;
+    const Eigen::Isometry3d relative = shift.inverse() * utm.T_target_source * shift;
+    const test::PoseError e = test::pose_error(relative, local.T_target_source);
+    EXPECT_LT(e.rotation_deg, 0.001) << method_name(m);
+    EXPECT_LT(e.translation_m, 0.001) << method_name(m);
+    EXPECT_TRUE(utm.converged);
+  }
+}
+
+TEST(Hdl32, ForwardAndInverseRegistrationAgree) {
+  const Pair& p = hdl32();
+  for (Method m : {Method::GICP, Method::PointToPlane, Method::NDT}) {
+    RegistrationOptions opt = lidar_options(m);
+    // Point-to-plane on sparse LiDAR rings is biased by wrong in-gate matches: without a kernel
+    // the two directions differ by 0.29 deg / 1.0 cm, with Huber at 0.1 m by 0.08 deg / 0.8 cm.
+    if (m == Method::PointToPlane) opt.kernel = {RobustKernel::Huber, 0.1};
+    const RegistrationResult ab = register_clouds(p.source, p.target, Eigen::Isometry3d::Identity(), opt);
+    const RegistrationResult ba = register_clouds(p.target, p.source, Eigen::Isometry3d::Identity(), opt);
+    const test::PoseError e = test::pose_error(ab.T_target_source * ba.T_target_source, Eigen::Isometry3d::Identity());
+    EXPECT_LT(e.rotation_deg, 0.2) << method_name(m);
+    EXPECT_LT(e.translation_m, 0.01) << method_name(m);
+  }
+}
+
+TEST(Hdl32, TwoThreadsGiveTheSameResultAsOne) {
+  const Pair& p = hdl32();
+  RegistrationOptions opt = lidar_options(Method::GICP);
+  const RegistrationResult r1 = register_clouds(p.source, p.target, Eigen::Isometry3d::Identity(), opt);
+  opt.threads = 2;
+  const RegistrationResult r2 = register_clouds(p.source, p.target, Eigen::Isometry3d::Identity(), opt);
+  EXPECT_EQ(r1.T_target_source.matrix(), r2.T_target_source.matrix());
+}
+
+TEST(StanfordBunny, Bun045OntoBun000FromPerturbedReference) {
+  const std::string dir = test::data_path("pointclouds/stanford_bunny_scans/");
+  const io::PointCloud bun000 = io::read_point_cloud(dir + "bun000.ply");
+  const io::PointCloud bun045 = io::read_point_cloud(dir + "bun045.ply");
+  // bun.conf: p_world = T_world_scan p_scan with bun000 = identity (derived_T_world_from_scan.txt).
+  Eigen::Matrix4d M;
+  M << 0.826350704, -0.010600369, 0.563055871, -0.052021100,
+       0.004136678, 0.999910111, 0.012753734, -0.000383981,
+      -0.563140453, -0.008209873, 0.826320274, -0.010922300,
+       0, 0, 0, 1;
+  Eigen::Isometry3d T_ref(M);
+  RegistrationOptions opt;
+  opt.method = Method::GICP;
+  opt.voxel_size = 0.001;
+  opt.max_correspondence_distance = 0.004;
+  opt.num_neighbors = 20;
+  std::mt19937 rng(45);
+  for (int k = 0; k < 5; ++k) {
+    const Eigen::Isometry3d init = T_ref * test::fixed_perturbation(rng, 5.0, 0.005);
+    const RegistrationResult r = register_clouds(bun045, bun000, init, opt);
+    const test::PoseError e = test::pose_error(r.T_target_source, T_ref);
+    EXPECT_TRUE(r.converged) << r.message;
+    EXPECT_LT(e.rotation_deg, 0.3) << "start " << k;
+    EXPECT_LT(e.translation_m, 0.001) << "start " << k;
+  }
+}
+
+TEST(ThreeDMatch, GicpFromPerturbedGroundTruth) {
+  const std::string dir = test::data_path("pointclouds/3dmatch_pair_geotransformer_demo/");
+  const io::PointCloud src = io::read_point_cloud(dir + "src.ply");
+  const io::PointCloud ref = io::read_point_cloud(dir + "ref.ply");
+  const Eigen::Isometry3d T_gt = io::read_transform_text(dir + "T_ref_src.txt");
+  // The fragments are already at 1.2 cm spacing. Every ICP variant's optimum lies 9-13 cm from
+  // this ground truth (folder README); the 3-level pyramid makes all starts reach the same one.
+  RegistrationOptions opt;
+  opt.method = Method::GICP;
+  opt.voxel_size = 0.0125;
+  opt.max_correspondence_distance = 0.03;
+  opt.pyramid_levels = 3;
+  std::mt19937 rng(3);
+  for (int k = 0; k < 5; ++k) {
+    const Eigen::Isometry3d init = T_gt * test::fixed_perturbation(rng, 5.0, 0.10);
+    const RegistrationResult r = register_clouds(src, ref, init, opt);
+    const test::PoseError e = test::pose_error(r.T_target_source, T_gt);
+    EXPECT_LT(e.rotation_deg, 2.0) << "start " << k;
+    EXPECT_LT(e.translation_m, 0.10) << "start " << k;
+  }
+}
