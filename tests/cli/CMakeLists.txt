@@ -1,1 +1,3 @@
-# CLI tests run the built binary (see cli_tests.sh).
+georeg_add_test(test_cli SOURCES test_cli.cpp LIBS georeg::io nlohmann_json::nlohmann_json)
+target_compile_definitions(test_cli PRIVATE GEOREG_BIN="$<TARGET_FILE:georeg>")
+add_dependencies(test_cli georeg)

@@ -1,0 +1,222 @@
+// Tests of the georeg command line on the built binary: the good path checks the numbers written
+// to result.json; each bad input checks the `error:` line, the exit code and that nothing was
+// written.
+
+#include "io/matrix_text.hpp"
+#include "io/point_cloud_io.hpp"
+#include "test_data.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using georeg::test::data_path;
+using georeg::test::repo_test_path;
+
+namespace {
+
+struct CliRun {
+  int exit_code;
+  std::string out, err;
+};
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / ("georeg_cli_" + std::to_string(::getpid()) + "_" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  CliRun run(const std::string& args) const {
+    const std::string out = path("stdout.txt"), err = path("stderr.txt");
+    const std::string cmd = std::string(GEOREG_BIN) + " " + args + " > " + out + " 2> " + err;
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  }
+
+  static std::string slurp(const std::string& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  }
+
+  /// Files in the work dir other than the captured stdout/stderr.
+  std::vector<std::string> outputs() const {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir_)) {
+      const std::string n = e.path().filename().string();
+      if (n != "stdout.txt" && n != "stderr.txt") names.push_back(n);
+    }
+    return names;
+  }
+
+  void expect_error(const CliRun& r, const std::vector<std::string>& phrases) const {
+    EXPECT_NE(r.exit_code, 0);
+    ASSERT_EQ(r.err.rfind("error: ", 0), 0u) << "stderr: " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line expected: " << r.err;
+    for (const auto& p : phrases) EXPECT_NE(r.err.find(p), std::string::npos) << "missing '" << p << "' in: " << r.err;
+    EXPECT_TRUE(outputs().empty()) << "left behind: " << outputs().front();
+  }
+
+  fs::path dir_;
+};
+
+const std::string kHdl = "pointclouds/hdl32_lidar_pair_koide/small_gicp/";
+
+Eigen::Isometry3d matrix_from_json(const nlohmann::json& j) {
+  Eigen::Matrix4d M;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) M(r, c) = j[r][c].get<double>();
+  return Eigen::Isometry3d(M);
+}
+
+double rotation_error_deg(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  return Eigen::AngleAxisd((b.inverse() * a).linear()).angle() * 180.0 / M_PI;
+}
+
+}  // namespace
+
+TEST_F(Cli, RegisterGicpWritesResultAndAlignedCloud) {
+  const std::string src = data_path(kHdl + "source.ply"), tgt = data_path(kHdl + "target.ply");
+  const CliRun r = run("register --source " + src + " --target " + tgt + " --method gicp --out " + path("result.json") +
+                    " --aligned " + path("aligned.ply"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  EXPECT_NE(r.out.find("converged"), std::string::npos);
+
+  std::ifstream in(path("result.json"));
+  const nlohmann::json j = nlohmann::json::parse(in);
+  for (const char* key : {"T_target_source", "converged", "iterations", "fitness", "inlier_rmse", "num_inliers",
+                          "information", "covariance", "degenerate", "timing_ms", "termination"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  const Eigen::Isometry3d T = matrix_from_json(j["T_target_source"]);
+  const Eigen::Isometry3d ref = georeg::io::read_transform_text(data_path(kHdl + "T_target_source.txt"));
+  EXPECT_LT(rotation_error_deg(T, ref), 1.0);
+  EXPECT_LT((ref.inverse() * T).translation().norm(), 0.05);
+  EXPECT_TRUE(j["converged"].get<bool>());
+  EXPECT_FALSE(j["degenerate"].get<bool>());
+  EXPECT_GT(j["fitness"].get<double>(), 0.9);
+  EXPECT_GT(j["num_inliers"].get<int>(), 5000);
+  EXPECT_EQ(j["information"].size(), 6u);
+  EXPECT_EQ(j["information"][0].size(), 6u);
+  EXPECT_GT(j["information"][3][3].get<double>(), 0.0);
+  for (const char* stage : {"downsample", "preprocess", "optimize", "evaluate", "total"}) {
+    EXPECT_TRUE(j["timing_ms"].contains(stage)) << stage;
+  }
+
+  // The aligned cloud is the full-resolution source moved by T.
+  const auto source = georeg::io::read_point_cloud(src);
+  const auto aligned = georeg::io::read_point_cloud(path("aligned.ply"));
+  ASSERT_EQ(aligned.size(), source.size());
+  for (std::size_t i = 0; i < source.size(); i += 997) {
+    EXPECT_LT((aligned.points[i] - T * source.points[i]).norm(), 1e-4);
+  }
+  EXPECT_TRUE(aligned.has_intensity());
+}
+
+TEST_F(Cli, RegisterNdtFromInitMatrixAndThreadsAgree) {
+  const std::string src = data_path(kHdl + "source.ply"), tgt = data_path(kHdl + "target.ply");
+  const std::string init = data_path(kHdl + "T_target_source.txt");
+  for (int threads : {1, 2}) {
+    const std::string out = path("ndt" + std::to_string(threads) + ".json");
+    const CliRun r = run("register --source " + src + " --target " + tgt + " --method ndt --init " + init +
+                      " --threads " + std::to_string(threads) + " --quiet --out " + out);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(r.out.empty());
+  }
+  std::ifstream a(path("ndt1.json")), b(path("ndt2.json"));
+  const nlohmann::json ja = nlohmann::json::parse(a), jb = nlohmann::json::parse(b);
+  EXPECT_EQ(ja["T_target_source"], jb["T_target_source"]);
+  EXPECT_EQ(ja["options"]["method"], "ndt");
+  const Eigen::Isometry3d ref = georeg::io::read_transform_text(init);
+  EXPECT_LT(rotation_error_deg(matrix_from_json(ja["T_target_source"]), ref), 1.0);
+}
+
+TEST_F(Cli, MissingSourceFile) {
+  const CliRun r = run("register --source " + path("nope.ply") + " --target " + data_path(kHdl + "target.ply") +
+                    " --out " + path("result.json"));
+  expect_error(r, {"nope.ply", "cannot"});
+}
+
+TEST_F(Cli, CorruptSourceFile) {
+  const CliRun r = run("register --source " + repo_test_path("io/truncated.ply") + " --target " +
+                    data_path(kHdl + "target.ply") + " --out " + path("result.json"));
+  expect_error(r, {"truncated.ply"});
+}
+
+TEST_F(Cli, EmptyFile) {
+  const CliRun r = run("register --source " + data_path(kHdl + "source.ply") + " --target " +
+                    repo_test_path("io/empty.pcd") + " --out " + path("result.json"));
+  expect_error(r, {"empty.pcd"});
+}
+
+TEST_F(Cli, CloudWithoutFinitePoints) {
+  const CliRun r = run("register --source " + repo_test_path("cli/all_nan.xyz") + " --target " +
+                    data_path(kHdl + "target.ply") + " --out " + path("result.json"));
+  expect_error(r, {"all_nan.xyz", "no finite points"});
+}
+
+TEST_F(Cli, UnknownMethod) {
+  const CliRun r = run("register --source " + data_path(kHdl + "source.ply") + " --target " +
+                    data_path(kHdl + "target.ply") + " --method sicp --out " + path("result.json"));
+  expect_error(r, {"--method", "sicp"});
+}
+
+TEST_F(Cli, BadInitMatrices) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"cli/matrix_15_numbers.txt", "expected 16 numbers"},
+      {"cli/matrix_not_rigid.txt", "orthonormal rotation"},
+      {"cli/matrix_bad_token.txt", "expected a finite number"},
+      {"cli/does_not_exist.txt", "cannot open"}};
+  for (const auto& [file, phrase] : cases) {
+    const CliRun r = run("register --source " + data_path(kHdl + "source.ply") + " --target " +
+                      data_path(kHdl + "target.ply") + " --init " + repo_test_path(file) + " --out " +
+                      path("result.json"));
+    expect_error(r, {fs::path(file).filename().string(), phrase});
+  }
+}
+
+TEST_F(Cli, BadOptionValueAndMissingRequired) {
+  CliRun r = run("register --source " + data_path(kHdl + "source.ply") + " --target " + data_path(kHdl + "target.ply") +
+              " --max-corr -1 --out " + path("result.json"));
+  expect_error(r, {"max_correspondence_distance"});
+  r = run("register --source " + data_path(kHdl + "source.ply") + " --out " + path("result.json"));
+  expect_error(r, {"--target"});
+  r = run("register --source " + data_path(kHdl + "source.ply") + " --target " + data_path(kHdl + "target.ply") +
+          " --threads two --out " + path("result.json"));
+  expect_error(r, {"--threads"});
+}
+
+TEST_F(Cli, UnwritableOutputLeavesNothing) {
+  const CliRun r = run("register --source " + data_path(kHdl + "source.ply") + " --target " +
+                    data_path(kHdl + "target.ply") + " --aligned " + path("aligned.ply") + " --out " +
+                    path("missing_dir/result.json"));
+  expect_error(r, {"missing_dir/result.json"});
+}
+
+TEST_F(Cli, HelpAndVersion) {
+  CliRun r = run("--help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("register"), std::string::npos);
+  r = run("register --help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("--max-corr"), std::string::npos);
+  r = run("--version");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("georeg"), std::string::npos);
+}
