@@ -6,7 +6,8 @@
 
 namespace georeg::registration {
 
-NdtMap::NdtMap(const std::vector<Eigen::Vector3d>& points, double resolution, int min_points)
+NdtMap::NdtMap(const std::vector<Eigen::Vector3d>& points, double resolution, int min_points,
+               const Eigen::Vector3d& origin)
     : resolution_(resolution), inv_resolution_(1.0 / resolution), hash_(points.size() / 8 + 16) {
   if (!(resolution > 0.0)) throw std::invalid_argument("NdtMap: resolution must be positive");
   if (min_points < 4) throw std::invalid_argument("NdtMap: min_points must be >= 4");
@@ -15,7 +16,9 @@ NdtMap::NdtMap(const std::vector<Eigen::Vector3d>& points, double resolution, in
   std::vector<Eigen::Vector3d> anchor, sum;
   std::vector<Eigen::Matrix3d> sum_sq;
   std::vector<int> count;
-  for (const Eigen::Vector3d& p : points) {
+  for (const Eigen::Vector3d& input : points) {
+    if (!input.allFinite()) continue;
+    const Eigen::Vector3d p = input - origin;
     bool inserted = false;
     const std::uint32_t v = hash_.insert(voxel_key(p, inv_resolution_), inserted);
     if (inserted) {

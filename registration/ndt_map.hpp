@@ -21,7 +21,10 @@ struct NdtCell {
 class NdtMap {
  public:
   /// `resolution` is the cell edge [m]; cells with fewer than `min_points` points are dropped.
-  NdtMap(const std::vector<Eigen::Vector3d>& points, double resolution, int min_points = 6);
+  /// The map is built in the frame of `origin`: cell means are points - origin (the input is not
+  /// copied); non-finite points are skipped.
+  NdtMap(const std::vector<Eigen::Vector3d>& points, double resolution, int min_points = 6,
+         const Eigen::Vector3d& origin = Eigen::Vector3d::Zero());
 
   double resolution() const { return resolution_; }
   std::size_t num_cells() const { return cells_.size(); }

@@ -61,6 +61,70 @@ io::PointCloud voxel_downsample(const io::PointCloud& cloud, double voxel) {
   return out;
 }
 
+namespace {
+
+/// floor(k / 2) for negative k too (right shift of a negative int is implementation-defined in C++17).
+std::int32_t halve_floor(std::int32_t k) { return k >= 0 ? k / 2 : -((-k + 1) / 2); }
+
+struct VoxelSums {
+  std::vector<VoxelKey> keys;
+  std::vector<Eigen::Vector3d> sums;
+  std::vector<std::uint32_t> counts;
+
+  std::vector<Eigen::Vector3d> centroids() const {
+    std::vector<Eigen::Vector3d> c(sums.size());
+    for (std::size_t v = 0; v < sums.size(); ++v) c[v] = sums[v] / counts[v];
+    return c;
+  }
+};
+
+/// Adds (key, sum, count) into `out`, merging equal keys; `hash` maps keys to out's entries.
+void add_to_voxel(VoxelSums& out, VoxelHash& hash, const VoxelKey& key, const Eigen::Vector3d& sum,
+                  std::uint32_t count) {
+  bool inserted = false;
+  const std::uint32_t v = hash.insert(key, inserted);
+  if (inserted) {
+    out.keys.push_back(key);
+    out.sums.push_back(sum);
+    out.counts.push_back(count);
+  } else {
+    out.sums[v] += sum;
+    out.counts[v] += count;
+  }
+}
+
+}  // namespace
+
+std::vector<std::vector<Eigen::Vector3d>> voxel_pyramid(const std::vector<Eigen::Vector3d>& points,
+                                                        double voxel, int levels, const Eigen::Vector3d& origin) {
+  if (!(voxel > 0.0) || !std::isfinite(voxel)) {
+    throw std::invalid_argument("voxel_pyramid: voxel size must be positive and finite, got " +
+                                std::to_string(voxel));
+  }
+  if (levels < 1) throw std::invalid_argument("voxel_pyramid: levels must be >= 1");
+  const double inv = 1.0 / voxel;
+  std::vector<std::vector<Eigen::Vector3d>> out;
+  VoxelSums fine;
+  VoxelHash hash(points.size() / 8 + 16);
+  for (const Eigen::Vector3d& p : points) {
+    if (!p.allFinite()) continue;
+    const Eigen::Vector3d local = p - origin;
+    add_to_voxel(fine, hash, voxel_key(local, inv), local, 1);
+  }
+  out.push_back(fine.centroids());
+  for (int l = 1; l < levels; ++l) {
+    VoxelSums coarse;
+    hash.reset(fine.keys.size() / 4 + 16);
+    for (std::size_t v = 0; v < fine.keys.size(); ++v) {
+      const VoxelKey& k = fine.keys[v];
+      add_to_voxel(coarse, hash, {halve_floor(k.x), halve_floor(k.y), halve_floor(k.z)}, fine.sums[v], fine.counts[v]);
+    }
+    out.push_back(coarse.centroids());
+    fine = std::move(coarse);
+  }
+  return out;
+}
+
 io::PointCloud range_crop(const io::PointCloud& cloud, double min_range, double max_range,
                           const Eigen::Vector3d& origin) {
   if (!(min_range >= 0.0) || !(max_range > min_range)) {

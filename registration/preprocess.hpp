@@ -4,6 +4,8 @@
 
 #include "io/point_cloud.hpp"
 
+#include <vector>
+
 namespace georeg::registration {
 
 /// Hash-based voxel grid (O(n)): one point per occupied voxel of edge `voxel` [m], the centroid of
@@ -11,6 +13,16 @@ namespace georeg::registration {
 /// Output order is the order in which voxels are first met, so the result is deterministic.
 /// Throws std::invalid_argument if voxel <= 0 or not finite. Non-finite points are skipped.
 io::PointCloud voxel_downsample(const io::PointCloud& cloud, double voxel);
+
+/// Voxel-grid centroids for edges voxel * 2^l, l = 0..levels-1, in one pass over `points`:
+/// the level-l voxel of a point is its level-0 voxel index shifted right by l (floor division),
+/// so each coarse centroid is computed exactly from the sums of the finer voxels it holds.
+/// Result[l] equals voxel_downsample at edge voxel * 2^l up to summation order. Centroids are
+/// returned relative to `origin` (points - origin, without copying the input). Non-finite points
+/// are skipped.
+std::vector<std::vector<Eigen::Vector3d>> voxel_pyramid(const std::vector<Eigen::Vector3d>& points,
+                                                        double voxel, int levels,
+                                                        const Eigen::Vector3d& origin = Eigen::Vector3d::Zero());
 
 /// Keeps points whose distance from `origin` lies in [min_range, max_range] [m].
 io::PointCloud range_crop(const io::PointCloud& cloud, double min_range, double max_range,

@@ -100,13 +100,6 @@ std::vector<Eigen::Vector3d> local_points(const io::PointCloud& cloud, const Eig
   return local;
 }
 
-std::vector<Eigen::Vector3d> downsampled(std::vector<Eigen::Vector3d> points, double voxel) {
-  if (voxel <= 0.0) return points;
-  io::PointCloud cloud;
-  cloud.points = std::move(points);
-  return voxel_downsample(cloud, voxel).points;
-}
-
 /// Gauss-Newton / Levenberg-Marquardt over one factor type. Each iteration linearises with fresh
 /// correspondences at the current gate; a damped step is accepted if it lowers the cost of those
 /// same correspondences (the objective the step was computed for), so acceptance stays meaningful
@@ -197,18 +190,17 @@ struct LevelParams {
 };
 
 void prepare_level(LevelData& d, const RegistrationOptions& opt, const LevelParams& lp,
-                   const std::vector<Eigen::Vector3d>& source_full, const std::vector<Eigen::Vector3d>& target_full,
-                   StageTimer& timer) {
-  d.source = downsampled(source_full, lp.voxel);
-  d.target = downsampled(target_full, lp.voxel);
-  timer.lap("downsample");
+                   std::vector<Eigen::Vector3d> source, std::vector<Eigen::Vector3d> target,
+                   const io::PointCloud& target_cloud, const Eigen::Vector3d& origin, StageTimer& timer) {
+  d.source = std::move(source);
+  d.target = std::move(target);
   CovarianceOptions cov_opt;
   cov_opt.num_neighbors = opt.num_neighbors;
   cov_opt.threads = opt.threads;
   if (opt.method == Method::NDT) {
     // NDT models the target by cell statistics, best estimated from every target point
     // (Magnusson 2009 builds cells from the full reference scan).
-    d.ndt = std::make_unique<NdtMap>(target_full, lp.ndt_resolution);
+    d.ndt = std::make_unique<NdtMap>(target_cloud.points, lp.ndt_resolution, 6, origin);
   } else {
     d.target_tree = std::make_unique<KdTree>(d.target);
   }
@@ -263,8 +255,16 @@ RegistrationResult register_clouds(const io::PointCloud& source_cloud, const io:
   result.origin = origin;
   Eigen::Isometry3d shift = Eigen::Isometry3d::Identity();
   shift.translation() = origin;
-  const std::vector<Eigen::Vector3d> source_full = local_points(source_cloud, origin);
-  const std::vector<Eigen::Vector3d> target_full = local_points(target_cloud, origin);
+  const int levels = opt.voxel_size > 0.0 ? opt.pyramid_levels : 1;
+  std::vector<std::vector<Eigen::Vector3d>> source_pyramid, target_pyramid;
+  if (opt.voxel_size > 0.0) {
+    source_pyramid = voxel_pyramid(source_cloud.points, opt.voxel_size, levels, origin);
+    target_pyramid = voxel_pyramid(target_cloud.points, opt.voxel_size, levels, origin);
+  } else {
+    source_pyramid = {local_points(source_cloud, origin)};
+    target_pyramid = {local_points(target_cloud, origin)};
+  }
+  timer.lap("downsample");
 
   // Coarse-to-fine pyramid: level l uses 2^l times the voxel, gate and NDT cell; the finest level
   // (l = 0) is the one the options describe and the one the result reports on.
@@ -272,12 +272,11 @@ RegistrationResult register_clouds(const io::PointCloud& source_cloud, const io:
   LevelData level;
   LinearSystem final_system;
   int total_iterations = 0;
-  const int levels = opt.voxel_size > 0.0 ? opt.pyramid_levels : 1;
   for (int l = levels - 1; l >= 0; --l) {
     const double scale = std::ldexp(1.0, l);
     const LevelParams lp{opt.voxel_size * scale, opt.max_correspondence_distance * scale, opt.ndt_resolution * scale};
     level = LevelData{};
-    prepare_level(level, opt, lp, source_full, target_full, timer);
+    prepare_level(level, opt, lp, std::move(source_pyramid[l]), std::move(target_pyramid[l]), target_cloud, origin, timer);
 
     constexpr std::size_t kMinPoints = 10;
     if (level.source.size() < kMinPoints || level.target.size() < kMinPoints) {

@@ -63,7 +63,7 @@ QualityFigures evaluate_alignment(const std::vector<Eigen::Vector3d>& source, co
   q.inlier_rmse = std::sqrt(sum_sq / static_cast<double>(q.num_inliers));
 
   // Stability of the inlier pairs, about their centroid.
-  const std::size_t stride = std::max<std::size_t>(1, inliers.size() / 4000);
+  const std::size_t stride = std::max<std::size_t>(1, inliers.size() / 1000);
   std::vector<std::size_t> used;
   for (std::size_t m = 0; m < inliers.size(); m += stride) used.push_back(inliers[m]);
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();

@@ -23,7 +23,7 @@ struct QualityFigures {
 };
 
 /// Normals of the matched target points come from `target_covs` (smallest eigenvector) when given,
-/// else from `num_neighbors` neighbours; at most ~4000 evenly strided inliers are used, which is
+/// else from `num_neighbors` neighbours; at most ~2000 evenly strided inliers are used, which is
 /// plenty for the eigenvalue ratio.
 QualityFigures evaluate_alignment(const std::vector<Eigen::Vector3d>& source, const KdTree& target,
                                   const Eigen::Isometry3d& T_target_source, double max_distance,

@@ -134,6 +134,27 @@ TEST(Preprocess, VoxelDownsampleKeepsPrecisionAtUtmScale) {
   EXPECT_NEAR(sum / d.size(), 500000.0 + 0.01 * 499.5, 0.2);
 }
 
+TEST(Preprocess, VoxelPyramidLevelsEqualDirectDownsampling) {
+  io::PointCloud c = simulated_scene(2000, 4, 0.01);
+  for (auto& p : c.points) p -= Eigen::Vector3d(0.37, 0.11, 0.05);  // negative voxel indices too
+  const Eigen::Vector3d origin(500000.0, 5400000.0, 300.0);
+  io::PointCloud shifted = c;
+  for (auto& p : shifted.points) p += origin;
+  const auto pyramid = voxel_pyramid(shifted.points, 0.1, 3, origin);
+  ASSERT_EQ(pyramid.size(), 3u);
+  for (int l = 0; l < 3; ++l) {
+    auto direct = voxel_downsample(c, 0.1 * (1 << l)).points;
+    auto level = pyramid[static_cast<std::size_t>(l)];
+    ASSERT_EQ(level.size(), direct.size()) << "level " << l;
+    auto less = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+      return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+    };
+    std::sort(level.begin(), level.end(), less);
+    std::sort(direct.begin(), direct.end(), less);
+    for (std::size_t i = 0; i < level.size(); ++i) EXPECT_LT((level[i] - direct[i]).norm(), 1e-9) << "level " << l;
+  }
+}
+
 TEST(Preprocess, RangeCropAndStatisticalOutliers) {
   io::PointCloud c = simulated_scene(500, 3);
   const std::size_t n = c.size();
