@@ -11,10 +11,11 @@ add_executable(georeg_bench EXCLUDE_FROM_ALL
   bench_registration.cpp
   peer_pcl.cpp
   peer_open3d.cpp
+  peer_nanoflann.cpp
 )
 target_compile_definitions(georeg_bench PRIVATE GEOREG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(georeg_bench PRIVATE
-  georeg::registration georeg::io CLI11::CLI11 nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+  georeg::registration georeg::io nanoflann::nanoflann CLI11::CLI11 nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 
 # PCL_LIBRARIES are imported targets carrying PCL's include dirs and definitions. Only
 # peer_pcl.cpp includes PCL headers; the flags reaching the other files are harmless.

@@ -4,7 +4,7 @@
 //      normals / covariances) + alignment from identity, iterations, pose error against the
 //      reference, and peer_ms / georeg_ms (how many times faster georeg is);
 //   2. georeg's per-stage medians;
-//   3. KD-tree: georeg::registration::KdTree (nanoflann) vs pcl::KdTreeFLANN (FLANN).
+//   3. KD-tree: georeg::registration::KdTree vs nanoflann vs pcl::KdTreeFLANN (FLANN).
 // The reference T_target_source is itself a registration result (see the data folder's
 // README.md), so errors of a few cm / tenths of a degree mean agreement, not a ranking.
 
@@ -255,26 +255,27 @@ void print_stage_table(const std::vector<TimedRun>& rows, int threads) {
   }
 }
 
-void print_kdtree_table(const KdTreeTiming& g, const KdTreeTiming& p, std::size_t tree_points,
-                        double voxel, std::size_t queries, int k) {
+void print_kdtree_table(const KdTreeTiming& g, const KdTreeTiming& n, const KdTreeTiming& p,
+                        std::size_t tree_points, double voxel, std::size_t queries, int k) {
   std::printf("\nKD-tree, single thread, medians [ms]: tree over the downsampled target (%zu "
               "points, %.2f m voxels)\n\n",
               tree_points, voxel);
-  std::printf("| operation | georeg KdTree (nanoflann) | pcl::KdTreeFLANN (FLANN) | pcl / georeg |\n");
-  std::printf("|---|---:|---:|---:|\n");
-  auto row = [](const std::string& op, double a, double b) {
-    std::printf("| %s | %s | %s | %s |\n", op.c_str(), fmt("%.2f", a).c_str(),
-                fmt("%.2f", b).c_str(), fmt("%.2f", b / a).c_str());
+  std::printf("| operation | georeg KdTree | nanoflann | pcl::KdTreeFLANN (FLANN) | nanoflann / georeg | "
+              "FLANN / georeg |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|\n");
+  auto row = [](const std::string& op, double a, double b, double c) {
+    std::printf("| %s | %s | %s | %s | %s | %s |\n", op.c_str(), fmt("%.2f", a).c_str(), fmt("%.2f", b).c_str(),
+                fmt("%.2f", c).c_str(), fmt("%.2f", b / a).c_str(), fmt("%.2f", c / a).c_str());
   };
-  row("build", g.build_ms, p.build_ms);
-  row("1-NN of all " + std::to_string(queries) + " full-resolution source points", g.nn1_ms,
-      p.nn1_ms);
-  row(std::to_string(k) + "-NN of all " + std::to_string(tree_points) + " tree points", g.knn_ms,
+  row("build", g.build_ms, n.build_ms, p.build_ms);
+  row("1-NN of all " + std::to_string(queries) + " full-resolution source points", g.nn1_ms, n.nn1_ms, p.nn1_ms);
+  row(std::to_string(k) + "-NN of all " + std::to_string(tree_points) + " tree points", g.knn_ms, n.knn_ms,
       p.knn_ms);
   auto rel = [](double a, double b) { return std::abs(a - b) / std::max(std::abs(a), 1e-300); };
-  std::printf("\nSame answers check (sum of returned squared distances, PCL in float): 1-NN "
-              "relative difference %.1e, %d-NN %.1e.\n",
-              rel(g.nn1_sum_sq, p.nn1_sum_sq), k, rel(g.knn_sum_sq, p.knn_sum_sq));
+  std::printf("\nSame answers check (sum of returned squared distances; PCL in float): 1-NN relative "
+              "difference nanoflann %.1e, FLANN %.1e; %d-NN nanoflann %.1e, FLANN %.1e.\n",
+              rel(g.nn1_sum_sq, n.nn1_sum_sq), rel(g.nn1_sum_sq, p.nn1_sum_sq), k, rel(g.knn_sum_sq, n.knn_sum_sq),
+              rel(g.knn_sum_sq, p.knn_sum_sq));
 }
 
 nlohmann::json to_json(const std::vector<TimedRun>& rows, const Eigen::Isometry3d& T_ref) {
@@ -370,10 +371,11 @@ int run(const Args& a) {
     const std::vector<Eigen::Vector3d> tree_points =
         reg::voxel_downsample(target, p.voxel_size).points;
     const KdTreeTiming g = time_georeg_kdtree(tree_points, source.points, p.num_neighbors, p.runs);
+    const KdTreeTiming nf = time_nanoflann_kdtree(tree_points, source.points, p.num_neighbors, p.runs);
     const KdTreeTiming c = time_pcl_kdtree(tree_points, source.points, p.num_neighbors, p.runs);
-    print_kdtree_table(g, c, tree_points.size(), p.voxel_size, source.size(), p.num_neighbors);
+    print_kdtree_table(g, nf, c, tree_points.size(), p.voxel_size, source.size(), p.num_neighbors);
     kd = {{"tree_points", tree_points.size()}, {"queries", source.size()},
-          {"k", p.num_neighbors}, {"georeg", to_json(g)}, {"pcl", to_json(c)}};
+          {"k", p.num_neighbors}, {"georeg", to_json(g)}, {"nanoflann", to_json(nf)}, {"pcl", to_json(c)}};
   }
 
   if (!a.json.empty()) {

@@ -131,6 +131,10 @@ struct KdTreeTiming {
   double knn_sum_sq = 0.0;
 };
 
+/// nanoflann (exact, leaf size 10) over `tree_points`: build, 1-NN of `queries`, k-NN of tree points.
+KdTreeTiming time_nanoflann_kdtree(const std::vector<Eigen::Vector3d>& tree_points,
+                                   const std::vector<Eigen::Vector3d>& queries, int k, int runs);
+
 /// pcl::KdTreeFLANN<PointXYZ> over `tree_points`: build, 1-NN of `queries`, k-NN of tree points.
 KdTreeTiming time_pcl_kdtree(const std::vector<Eigen::Vector3d>& tree_points,
                              const std::vector<Eigen::Vector3d>& queries, int k, int runs);

@@ -15,6 +15,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -65,10 +66,18 @@ using Clock = std::chrono::steady_clock;
 class StageTimer {
  public:
   explicit StageTimer(RegistrationResult& r) : result_(r), start_(Clock::now()) {}
+  /// Adds the time since the last lap to `stage` (stages repeated per pyramid level accumulate).
   void lap(const char* stage) {
     const auto now = Clock::now();
-    result_.timing_ms.emplace_back(stage, std::chrono::duration<double, std::milli>(now - start_).count());
+    const double ms = std::chrono::duration<double, std::milli>(now - start_).count();
     start_ = now;
+    for (auto& entry : result_.timing_ms) {
+      if (entry.first == stage) {
+        entry.second += ms;
+        return;
+      }
+    }
+    result_.timing_ms.emplace_back(stage, ms);
   }
 
  private:
@@ -126,6 +135,14 @@ Eigen::Isometry3d optimise(const Factor& factor, const std::vector<Eigen::Vector
 
   LinearSystem current = linearize(T, gate);
   const bool damped = opt.optimizer == Optimizer::LevenbergMarquardt;
+  // Re-association can make plane and GICP iterations cycle between correspondence sets whose
+  // costs differ by a hair (the nearest point is not the one of least Mahalanobis or plane
+  // distance). At the final gate the best pose seen is kept; kStallLimit iterations without a
+  // lower cost end the level there.
+  constexpr int kStallLimit = 5;
+  double best_cost = std::numeric_limits<double>::infinity();
+  Eigen::Isometry3d best_T = T;
+  int stalled = 0;
   double lambda = 1e-6;
   result.termination = Termination::MaxIterations;
   int it = 0;
@@ -167,6 +184,19 @@ Eigen::Isometry3d optimise(const Factor& factor, const std::vector<Eigen::Vector
       result.termination = Termination::Converged;
       ++it;
       break;
+    }
+    if (gate <= final_gate && current.inliers >= 6) {
+      if (!std::isfinite(best_cost) || current.cost < best_cost - 1e-12 * std::abs(best_cost)) {
+        best_cost = current.cost;
+        best_T = T;
+        stalled = 0;
+      } else if (++stalled >= kStallLimit) {
+        T = best_T;
+        current = linearize(T, gate);
+        result.termination = Termination::Converged;
+        ++it;
+        break;
+      }
     }
   }
   result.iterations = it;
