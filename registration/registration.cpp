@@ -135,14 +135,12 @@ Eigen::Isometry3d optimise(const Factor& factor, const std::vector<Eigen::Vector
 
   LinearSystem current = linearize(T, gate);
   const bool damped = opt.optimizer == Optimizer::LevenbergMarquardt;
-  // Re-association can make plane and GICP iterations cycle between correspondence sets whose
-  // costs differ by a hair (the nearest point is not the one of least Mahalanobis or plane
-  // distance). At the final gate the best pose seen is kept; kStallLimit iterations without a
-  // lower cost end the level there.
-  constexpr int kStallLimit = 5;
-  double best_cost = std::numeric_limits<double>::infinity();
-  Eigen::Isometry3d best_T = T;
-  int stalled = 0;
+  // Re-association can make plane and GICP iterations cycle between correspondence sets (the
+  // nearest point is not the one of least plane or Mahalanobis distance), so a pose recurs. Recent
+  // poses at the final gate are kept; when the new pose equals one of them to the eps, the cycle's
+  // lowest-cost pose ends the level.
+  constexpr std::size_t kCycleMemory = 8;
+  std::vector<std::pair<Eigen::Isometry3d, double>> recent;
   double lambda = 1e-6;
   result.termination = Termination::MaxIterations;
   int it = 0;
@@ -186,17 +184,29 @@ Eigen::Isometry3d optimise(const Factor& factor, const std::vector<Eigen::Vector
       break;
     }
     if (gate <= final_gate && current.inliers >= 6) {
-      if (!std::isfinite(best_cost) || current.cost < best_cost - 1e-12 * std::abs(best_cost)) {
-        best_cost = current.cost;
-        best_T = T;
-        stalled = 0;
-      } else if (++stalled >= kStallLimit) {
-        T = best_T;
-        current = linearize(T, gate);
+      std::size_t cycle_start = recent.size();
+      for (std::size_t m = 0; m < recent.size(); ++m) {
+        const Eigen::Isometry3d d = recent[m].first.inverse() * T;
+        if (Eigen::AngleAxisd(d.linear()).angle() < opt.rotation_eps && d.translation().norm() < opt.translation_eps) {
+          cycle_start = m;
+          break;
+        }
+      }
+      if (cycle_start < recent.size()) {
+        std::size_t best = cycle_start;
+        for (std::size_t m = cycle_start; m < recent.size(); ++m) {
+          if (recent[m].second < recent[best].second) best = m;
+        }
+        if (recent[best].second < current.cost) {
+          T = recent[best].first;
+          current = linearize(T, gate);
+        }
         result.termination = Termination::Converged;
         ++it;
         break;
       }
+      if (recent.size() == kCycleMemory) recent.erase(recent.begin());
+      recent.emplace_back(T, current.cost);
     }
   }
   result.iterations = it;
