@@ -5,7 +5,7 @@ JOBS ?= $(shell nproc)
 GEOREG_DATA ?= $(abspath ../shared/data)
 export GEOREG_DATA
 
-.PHONY: deps configure build test bench clean
+.PHONY: deps configure build test bench demo clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -22,6 +22,9 @@ test: build
 bench: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS) --target georeg_bench
 	@$(BUILD_DIR)/bench/georeg_bench --data $(GEOREG_DATA)
+
+demo: build
+	@$(BUILD_DIR)/bin/georeg demo --data $(GEOREG_DATA) --out out/demo
 
 clean:
 	rm -rf $(BUILD_DIR)

@@ -12,4 +12,7 @@ using Command = std::function<int()>;
 /// `georeg register`: pairwise fine registration, result.json and optional aligned cloud.
 void add_register_command(CLI::App& app, Command& run);
 
+/// `georeg demo`: runs the pipeline on real data with a reference and writes a report.
+void add_demo_command(CLI::App& app, Command& run);
+
 }  // namespace georeg::apps

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "georeg 0.1.0");
   georeg::apps::Command run;
   georeg::apps::add_register_command(app, run);
+  georeg::apps::add_demo_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

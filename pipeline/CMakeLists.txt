@@ -1,5 +1,6 @@
 add_library(georeg_pipeline
   registration_report.cpp
+  demo.cpp
 )
 add_library(georeg::pipeline ALIAS georeg_pipeline)
 target_include_directories(georeg_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
