@@ -2,6 +2,7 @@
 # Release build in build/ and builds what it needs.
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
+MAKEFLAGS += --no-print-directory
 GEOREG_DATA ?= $(abspath ../shared/data)
 export GEOREG_DATA
 

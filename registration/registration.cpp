@@ -227,6 +227,7 @@ struct LevelData {
 
 struct LevelParams {
   double voxel, gate, ndt_resolution;
+  int num_neighbors;
 };
 
 void prepare_level(LevelData& d, const RegistrationOptions& opt, const LevelParams& lp,
@@ -235,7 +236,7 @@ void prepare_level(LevelData& d, const RegistrationOptions& opt, const LevelPara
   d.source = std::move(source);
   d.target = std::move(target);
   CovarianceOptions cov_opt;
-  cov_opt.num_neighbors = opt.num_neighbors;
+  cov_opt.num_neighbors = lp.num_neighbors;
   cov_opt.threads = opt.threads;
   if (opt.method == Method::NDT) {
     // NDT models the target by cell statistics, best estimated from every target point
@@ -314,7 +315,10 @@ RegistrationResult register_clouds(const io::PointCloud& source_cloud, const io:
   int total_iterations = 0;
   for (int l = levels - 1; l >= 0; --l) {
     const double scale = std::ldexp(1.0, l);
-    const LevelParams lp{opt.voxel_size * scale, opt.max_correspondence_distance * scale, opt.ndt_resolution * scale};
+    // Coarse levels only have to reach the next level's basin: half the neighbours (at least 10)
+    // give covariances good enough for that at half the cost of the k-NN searches.
+    const int k = l == 0 ? opt.num_neighbors : std::max(std::min(opt.num_neighbors, 10), opt.num_neighbors / 2);
+    const LevelParams lp{opt.voxel_size * scale, opt.max_correspondence_distance * scale, opt.ndt_resolution * scale, k};
     level = LevelData{};
     prepare_level(level, opt, lp, std::move(source_pyramid[l]), std::move(target_pyramid[l]), target_cloud, origin, timer);
 
