@@ -315,10 +315,10 @@ RegistrationResult register_clouds(const io::PointCloud& source_cloud, const io:
   int total_iterations = 0;
   for (int l = levels - 1; l >= 0; --l) {
     const double scale = std::ldexp(1.0, l);
-    // Coarse levels only have to reach the next level's basin: half the neighbours (at least 10)
-    // give covariances good enough for that at half the cost of the k-NN searches.
-    const int k = l == 0 ? opt.num_neighbors : std::max(std::min(opt.num_neighbors, 10), opt.num_neighbors / 2);
-    const LevelParams lp{opt.voxel_size * scale, opt.max_correspondence_distance * scale, opt.ndt_resolution * scale, k};
+    // Every level keeps the full neighbourhood: halving k on the coarse levels saves 20 % of GICP's
+    // time on the HDL-32E pair but sends 2 of 5 3DMatch starts into a wrong basin.
+    const LevelParams lp{opt.voxel_size * scale, opt.max_correspondence_distance * scale, opt.ndt_resolution * scale,
+                         opt.num_neighbors};
     level = LevelData{};
     prepare_level(level, opt, lp, std::move(source_pyramid[l]), std::move(target_pyramid[l]), target_cloud, origin, timer);
 
