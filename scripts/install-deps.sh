@@ -5,8 +5,7 @@ set -euo pipefail
 
 PACKAGES=(
   build-essential cmake ccache pkg-config
-  libeigen3-dev libnanoflann-dev libcli11-dev libgtest-dev nlohmann-json3-dev libyaml-cpp-dev
-  libtbb-dev
+  libeigen3-dev libnanoflann-dev libcli11-dev libgtest-dev nlohmann-json3-dev
   # peers for bench/ (and PCL's io for the bench reference figures)
   libpcl-dev libopen3d-dev
 )

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
 
 using namespace georeg;
@@ -34,6 +35,12 @@ io::PointCloud translated(const io::PointCloud& c, const Eigen::Vector3d& t) {
   io::PointCloud out = c;
   for (auto& p : out.points) p += t;
   return out;
+}
+
+std::string sci(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2e", v);
+  return buf;
 }
 
 RegistrationOptions lidar_options(Method m) {
@@ -119,6 +126,8 @@ TEST(Hdl32, UtmScaleCoordinatesGiveTheSameRelativeTransform) {
     shift.translation() = offset;
     const Eigen::Isometry3d relative = shift.inverse() * utm.T_target_source * shift;
     const test::PoseError e = test::pose_error(relative, local.T_target_source);
+    RecordProperty(std::string(method_name(m)) + "_utm_difference", sci(e.rotation_deg) + " deg / " +
+                                                                      sci(e.translation_m) + " m");
     EXPECT_LT(e.rotation_deg, 0.001) << method_name(m);
     EXPECT_LT(e.translation_m, 0.001) << method_name(m);
     EXPECT_TRUE(utm.converged);
@@ -135,6 +144,8 @@ TEST(Hdl32, ForwardAndInverseRegistrationAgree) {
     const RegistrationResult ab = register_clouds(p.source, p.target, Eigen::Isometry3d::Identity(), opt);
     const RegistrationResult ba = register_clouds(p.target, p.source, Eigen::Isometry3d::Identity(), opt);
     const test::PoseError e = test::pose_error(ab.T_target_source * ba.T_target_source, Eigen::Isometry3d::Identity());
+    RecordProperty(std::string(method_name(m)) + "_loop_error", std::to_string(e.rotation_deg) + " deg / " +
+                                                                  std::to_string(e.translation_m) + " m");
     EXPECT_LT(e.rotation_deg, 0.2) << method_name(m);
     EXPECT_LT(e.translation_m, 0.01) << method_name(m);
   }
@@ -166,6 +177,7 @@ TEST(StanfordBunny, Bun045OntoBun000FromPerturbedReference) {
   opt.max_correspondence_distance = 0.004;
   opt.num_neighbors = 20;
   std::mt19937 rng(45);
+  test::PoseError worst{0.0, 0.0};
   for (int k = 0; k < 5; ++k) {
     const Eigen::Isometry3d init = T_ref * test::fixed_perturbation(rng, 5.0, 0.005);
     const RegistrationResult r = register_clouds(bun045, bun000, init, opt);
@@ -173,7 +185,10 @@ TEST(StanfordBunny, Bun045OntoBun000FromPerturbedReference) {
     EXPECT_TRUE(r.converged) << r.message;
     EXPECT_LT(e.rotation_deg, 0.3) << "start " << k;
     EXPECT_LT(e.translation_m, 0.001) << "start " << k;
+    worst = {std::max(worst.rotation_deg, e.rotation_deg), std::max(worst.translation_m, e.translation_m)};
   }
+  RecordProperty("worst_rotation_error_deg", std::to_string(worst.rotation_deg));
+  RecordProperty("worst_translation_error_m", std::to_string(worst.translation_m));
 }
 
 TEST(ThreeDMatch, GicpFromPerturbedGroundTruth) {
@@ -189,11 +204,15 @@ TEST(ThreeDMatch, GicpFromPerturbedGroundTruth) {
   opt.max_correspondence_distance = 0.03;
   opt.pyramid_levels = 3;
   std::mt19937 rng(3);
+  test::PoseError worst{0.0, 0.0};
   for (int k = 0; k < 5; ++k) {
     const Eigen::Isometry3d init = T_gt * test::fixed_perturbation(rng, 5.0, 0.10);
     const RegistrationResult r = register_clouds(src, ref, init, opt);
     const test::PoseError e = test::pose_error(r.T_target_source, T_gt);
     EXPECT_LT(e.rotation_deg, 2.0) << "start " << k;
     EXPECT_LT(e.translation_m, 0.10) << "start " << k;
+    worst = {std::max(worst.rotation_deg, e.rotation_deg), std::max(worst.translation_m, e.translation_m)};
   }
+  RecordProperty("worst_rotation_error_deg", std::to_string(worst.rotation_deg));
+  RecordProperty("worst_translation_error_m", std::to_string(worst.translation_m));
 }
