@@ -265,13 +265,13 @@ Eigen::Isometry3d optimise_level(const LevelData& d, const RegistrationOptions& 
   std::vector<std::uint32_t> matches(d.source.size(), KdTree::kNoHint);
   switch (level_opt.method) {
     case Method::PointToPoint:
-      return optimise(IcpFactor{*d.target_tree, hints.data(), matches.data()}, d.source, T0, level_opt, true, result,
+      return optimise(IcpFactor{{*d.target_tree, hints.data(), matches.data()}}, d.source, T0, level_opt, true, result,
                       final_system, on_iteration);
     case Method::PointToPlane:
-      return optimise(PlaneFactor{*d.target_tree, hints.data(), matches.data(), d.target_normals}, d.source, T0,
+      return optimise(PlaneFactor{{*d.target_tree, hints.data(), matches.data()}, d.target_normals}, d.source, T0,
                       level_opt, true, result, final_system, on_iteration);
     case Method::GICP:
-      return optimise(GicpFactor{*d.target_tree, hints.data(), matches.data(), d.target_covs, d.source_covs},
+      return optimise(GicpFactor{{*d.target_tree, hints.data(), matches.data()}, d.target_covs, d.source_covs},
                       d.source, T0, level_opt, true, result, final_system, on_iteration);
     case Method::NDT:
       return optimise(NdtFactor{*d.ndt, NdtConstants(level_opt.ndt_resolution, level_opt.ndt_outlier_ratio)},

@@ -49,6 +49,26 @@ RegistrationOptions lidar_options(Method m) {
   return opt;
 }
 
+/// Registers from `starts` references perturbed by exactly deg / m, expects every run within the
+/// tolerances and records the worst error as test properties.
+void expect_all_starts_within(const io::PointCloud& source, const io::PointCloud& target,
+                              const Eigen::Isometry3d& T_ref, const RegistrationOptions& opt, unsigned seed,
+                              double deg, double m, double rot_tol_deg, double trans_tol_m) {
+  std::mt19937 rng(seed);
+  test::PoseError worst{0.0, 0.0};
+  for (int k = 0; k < 5; ++k) {
+    const Eigen::Isometry3d init = T_ref * test::fixed_perturbation(rng, deg, m);
+    const RegistrationResult r = register_clouds(source, target, init, opt);
+    const test::PoseError e = test::pose_error(r.T_target_source, T_ref);
+    EXPECT_TRUE(r.converged) << r.message;
+    EXPECT_LT(e.rotation_deg, rot_tol_deg) << "start " << k;
+    EXPECT_LT(e.translation_m, trans_tol_m) << "start " << k;
+    worst = {std::max(worst.rotation_deg, e.rotation_deg), std::max(worst.translation_m, e.translation_m)};
+  }
+  ::testing::Test::RecordProperty("worst_rotation_error_deg", std::to_string(worst.rotation_deg));
+  ::testing::Test::RecordProperty("worst_translation_error_m", std::to_string(worst.translation_m));
+}
+
 }  // namespace
 
 class Hdl32FromIdentity : public ::testing::TestWithParam<Method> {};
@@ -176,19 +196,7 @@ TEST(StanfordBunny, Bun045OntoBun000FromPerturbedReference) {
   opt.voxel_size = 0.001;
   opt.max_correspondence_distance = 0.004;
   opt.num_neighbors = 20;
-  std::mt19937 rng(45);
-  test::PoseError worst{0.0, 0.0};
-  for (int k = 0; k < 5; ++k) {
-    const Eigen::Isometry3d init = T_ref * test::fixed_perturbation(rng, 5.0, 0.005);
-    const RegistrationResult r = register_clouds(bun045, bun000, init, opt);
-    const test::PoseError e = test::pose_error(r.T_target_source, T_ref);
-    EXPECT_TRUE(r.converged) << r.message;
-    EXPECT_LT(e.rotation_deg, 0.3) << "start " << k;
-    EXPECT_LT(e.translation_m, 0.001) << "start " << k;
-    worst = {std::max(worst.rotation_deg, e.rotation_deg), std::max(worst.translation_m, e.translation_m)};
-  }
-  RecordProperty("worst_rotation_error_deg", std::to_string(worst.rotation_deg));
-  RecordProperty("worst_translation_error_m", std::to_string(worst.translation_m));
+  expect_all_starts_within(bun045, bun000, T_ref, opt, 45, 5.0, 0.005, 0.3, 0.001);
 }
 
 TEST(ThreeDMatch, GicpFromPerturbedGroundTruth) {
@@ -203,16 +211,5 @@ TEST(ThreeDMatch, GicpFromPerturbedGroundTruth) {
   opt.voxel_size = 0.0125;
   opt.max_correspondence_distance = 0.03;
   opt.pyramid_levels = 3;
-  std::mt19937 rng(3);
-  test::PoseError worst{0.0, 0.0};
-  for (int k = 0; k < 5; ++k) {
-    const Eigen::Isometry3d init = T_gt * test::fixed_perturbation(rng, 5.0, 0.10);
-    const RegistrationResult r = register_clouds(src, ref, init, opt);
-    const test::PoseError e = test::pose_error(r.T_target_source, T_gt);
-    EXPECT_LT(e.rotation_deg, 2.0) << "start " << k;
-    EXPECT_LT(e.translation_m, 0.10) << "start " << k;
-    worst = {std::max(worst.rotation_deg, e.rotation_deg), std::max(worst.translation_m, e.translation_m)};
-  }
-  RecordProperty("worst_rotation_error_deg", std::to_string(worst.rotation_deg));
-  RecordProperty("worst_translation_error_m", std::to_string(worst.translation_m));
+  expect_all_starts_within(src, ref, T_gt, opt, 3, 5.0, 0.10, 2.0, 0.10);
 }
