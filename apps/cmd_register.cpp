@@ -19,6 +19,7 @@ struct RegisterArgs {
   std::string method = "gicp";
   std::string kernel = "none";
   std::string optimizer = "lm";
+  std::string search = "kdtree";
   registration::RegistrationOptions options;
   bool quiet = false;
 };
@@ -44,6 +45,11 @@ int run_register(RegisterArgs& a) {
     a.options.kernel.type = registration::parse_kernel(a.kernel);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("--kernel: ") + e.what());
+  }
+  try {
+    a.options.neighbor_search = registration::parse_neighbor_search(a.search);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--search: ") + e.what());
   }
   if (a.optimizer == "gn") {
     a.options.optimizer = registration::Optimizer::GaussNewton;
@@ -113,6 +119,8 @@ void add_register_command(CLI::App& app, Command& run) {
   cmd->add_option("--kernel-scale", o.kernel.scale, "Kernel scale (residual units: m, or Mahalanobis for gicp)")->capture_default_str();
   cmd->add_option("--optimizer", args->optimizer, "gn (Gauss-Newton) | lm (Levenberg-Marquardt)")->capture_default_str();
   cmd->add_option("--max-iterations", o.max_iterations, "Iteration budget")->capture_default_str();
+  cmd->add_option("--pyramid", o.pyramid_levels, "Resolution levels (voxel, gate, NDT cell doubled per level)")->capture_default_str();
+  cmd->add_option("--search", args->search, "Correspondence search: kdtree | voxelmap")->capture_default_str();
   cmd->add_option("--init", args->init, "Initial T_target_source: 4x4 text matrix, row-major");
   cmd->add_option("--threads", o.threads, "Worker threads (results identical for any count)")->capture_default_str();
   cmd->add_option("--aligned", args->aligned, "Write the source transformed by the result (format by extension)");

@@ -46,6 +46,8 @@ nlohmann::json registration_json(const registration::RegistrationResult& r,
   j["options"] = {
       {"method", registration::method_name(o.method)},
       {"optimizer", o.optimizer == registration::Optimizer::GaussNewton ? "gn" : "lm"},
+      {"neighbor_search", registration::neighbor_search_name(o.neighbor_search)},
+      {"pyramid_levels", o.pyramid_levels},
       {"voxel_size", o.voxel_size},
       {"max_correspondence_distance", o.max_correspondence_distance},
       {"initial_gate_factor", o.initial_gate_factor},

@@ -6,6 +6,7 @@ add_library(georeg_registration
   registration.cpp
   registration_result.cpp
   stability.cpp
+  voxel_map.cpp
 )
 add_library(georeg::registration ALIAS georeg_registration)
 target_include_directories(georeg_registration PUBLIC ${PROJECT_SOURCE_DIR})

@@ -11,8 +11,9 @@
 
 namespace georeg::registration {
 
+template <typename Search>
 struct GicpFactor {
-  Correspondences corr;
+  Correspondences<Search> corr;
   const std::vector<Eigen::Matrix3d>& target_covs;
   const std::vector<Eigen::Matrix3d>& source_covs;
 

@@ -7,8 +7,9 @@
 
 namespace georeg::registration {
 
+template <typename Search>
 struct IcpFactor {
-  Correspondences corr;
+  Correspondences<Search> corr;
 
   bool add(const Eigen::Isometry3d& T, const Eigen::Vector3d& p, std::size_t i, double max_sq,
            const KernelSpec& kernel, LinearSystem& sys) const {

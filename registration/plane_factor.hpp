@@ -10,8 +10,9 @@
 
 namespace georeg::registration {
 
+template <typename Search>
 struct PlaneFactor {
-  Correspondences corr;
+  Correspondences<Search> corr;
   const std::vector<Eigen::Vector3d>& target_normals;
 
   bool add(const Eigen::Isometry3d& T, const Eigen::Vector3d& p, std::size_t i, double max_sq,

@@ -10,6 +10,7 @@
 #include "registration/preprocess.hpp"
 #include "registration/reduction.hpp"
 #include "registration/stability.hpp"
+#include "registration/voxel_map.hpp"
 
 #include <Eigen/Cholesky>
 
@@ -39,6 +40,14 @@ const char* method_name(Method m) {
   }
   return "?";
 }
+
+NeighborSearch parse_neighbor_search(const std::string& name) {
+  if (name == "kdtree") return NeighborSearch::KdTree;
+  if (name == "voxelmap") return NeighborSearch::VoxelMap;
+  throw std::invalid_argument("unknown neighbour search '" + name + "' (expected kdtree or voxelmap)");
+}
+
+const char* neighbor_search_name(NeighborSearch s) { return s == NeighborSearch::KdTree ? "kdtree" : "voxelmap"; }
 
 std::string RegistrationOptions::validate() const {
   auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
@@ -220,6 +229,7 @@ Eigen::Isometry3d optimise(const Factor& factor, const std::vector<Eigen::Vector
 struct LevelData {
   std::vector<Eigen::Vector3d> source, target;
   std::unique_ptr<KdTree> target_tree;
+  std::unique_ptr<VoxelMap> target_map;  // correspondences when options ask for the voxel map
   std::vector<Eigen::Matrix3d> target_covs, source_covs;
   std::vector<Eigen::Vector3d> target_normals;
   std::unique_ptr<NdtMap> ndt;
@@ -244,6 +254,7 @@ void prepare_level(LevelData& d, const RegistrationOptions& opt, const LevelPara
     d.ndt = std::make_unique<NdtMap>(target_cloud.points, lp.ndt_resolution, 6, origin);
   } else {
     d.target_tree = std::make_unique<KdTree>(d.target);
+    if (opt.neighbor_search == NeighborSearch::VoxelMap) d.target_map = std::make_unique<VoxelMap>(d.target, lp.gate);
   }
   if (opt.method == Method::PointToPlane || opt.method == Method::GICP) {
     d.target_covs = estimate_covariances(d.target, *d.target_tree, cov_opt);
@@ -258,26 +269,37 @@ void prepare_level(LevelData& d, const RegistrationOptions& opt, const LevelPara
   timer.lap("preprocess");
 }
 
+template <typename Search>
+Eigen::Isometry3d optimise_with(const Search& search, const LevelData& d, const RegistrationOptions& level_opt,
+                                const Eigen::Isometry3d& T0, RegistrationResult& result, LinearSystem& final_system,
+                                const IterationCallback& on_iteration) {
+  std::vector<std::uint32_t> hints(d.source.size(), kNoMatch);
+  std::vector<std::uint32_t> matches(d.source.size(), kNoMatch);
+  const Correspondences<Search> corr{search, hints.data(), matches.data()};
+  switch (level_opt.method) {
+    case Method::PointToPoint:
+      return optimise(IcpFactor<Search>{corr}, d.source, T0, level_opt, true, result, final_system, on_iteration);
+    case Method::PointToPlane:
+      return optimise(PlaneFactor<Search>{corr, d.target_normals}, d.source, T0, level_opt, true, result,
+                      final_system, on_iteration);
+    case Method::GICP:
+      return optimise(GicpFactor<Search>{corr, d.target_covs, d.source_covs}, d.source, T0, level_opt, true, result,
+                      final_system, on_iteration);
+    case Method::NDT:
+      break;
+  }
+  return T0;
+}
+
 Eigen::Isometry3d optimise_level(const LevelData& d, const RegistrationOptions& level_opt, const Eigen::Isometry3d& T0,
                                  RegistrationResult& result, LinearSystem& final_system,
                                  const IterationCallback& on_iteration) {
-  std::vector<std::uint32_t> hints(d.source.size(), KdTree::kNoHint);
-  std::vector<std::uint32_t> matches(d.source.size(), KdTree::kNoHint);
-  switch (level_opt.method) {
-    case Method::PointToPoint:
-      return optimise(IcpFactor{{*d.target_tree, hints.data(), matches.data()}}, d.source, T0, level_opt, true, result,
-                      final_system, on_iteration);
-    case Method::PointToPlane:
-      return optimise(PlaneFactor{{*d.target_tree, hints.data(), matches.data()}, d.target_normals}, d.source, T0,
-                      level_opt, true, result, final_system, on_iteration);
-    case Method::GICP:
-      return optimise(GicpFactor{{*d.target_tree, hints.data(), matches.data()}, d.target_covs, d.source_covs},
-                      d.source, T0, level_opt, true, result, final_system, on_iteration);
-    case Method::NDT:
-      return optimise(NdtFactor{*d.ndt, NdtConstants(level_opt.ndt_resolution, level_opt.ndt_outlier_ratio)},
-                      d.source, T0, level_opt, false, result, final_system, on_iteration);
+  if (level_opt.method == Method::NDT) {
+    return optimise(NdtFactor{*d.ndt, NdtConstants(level_opt.ndt_resolution, level_opt.ndt_outlier_ratio)},
+                    d.source, T0, level_opt, false, result, final_system, on_iteration);
   }
-  return T0;
+  if (d.target_map) return optimise_with(*d.target_map, d, level_opt, T0, result, final_system, on_iteration);
+  return optimise_with(*d.target_tree, d, level_opt, T0, result, final_system, on_iteration);
 }
 
 }  // namespace

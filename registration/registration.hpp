@@ -22,6 +22,13 @@ namespace georeg::registration {
 
 enum class Method { PointToPoint, PointToPlane, GICP, NDT };
 enum class Optimizer { GaussNewton, LevenbergMarquardt };
+/// Correspondence search structure: an exact KD-tree, or a voxel hash map (KISS-ICP) whose cell is
+/// the level's final gate, exact within it; while the coarse-to-fine gate is wider than the cell,
+/// matches are looked for in the 27 voxels around a point only.
+enum class NeighborSearch { KdTree, VoxelMap };
+
+NeighborSearch parse_neighbor_search(const std::string& name);  ///< "kdtree", "voxelmap"
+const char* neighbor_search_name(NeighborSearch s);
 
 Method parse_method(const std::string& name);  ///< "icp", "plane", "gicp", "ndt"
 const char* method_name(Method m);
@@ -29,6 +36,7 @@ const char* method_name(Method m);
 struct RegistrationOptions {
   Method method = Method::GICP;
   Optimizer optimizer = Optimizer::LevenbergMarquardt;
+  NeighborSearch neighbor_search = NeighborSearch::KdTree;  ///< ICP, plane and GICP correspondences
 
   double voxel_size = 0.25;                   ///< [m]; 0 keeps every point
   double max_correspondence_distance = 1.0;   ///< final gate [m] (ICP, plane, GICP; and evaluation)

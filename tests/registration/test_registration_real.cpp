@@ -180,6 +180,21 @@ TEST(Hdl32, TwoThreadsGiveTheSameResultAsOne) {
   EXPECT_EQ(r1.T_target_source.matrix(), r2.T_target_source.matrix());
 }
 
+TEST(Hdl32, VoxelMapSearchGivesTheKdTreeResult) {
+  // At the final gate the voxel map (cell = gate) is exact, so both searches find the same optimum.
+  const Pair& p = hdl32();
+  for (Method m : {Method::GICP, Method::PointToPlane, Method::PointToPoint}) {
+    RegistrationOptions opt = lidar_options(m);
+    const RegistrationResult kd = register_clouds(p.source, p.target, Eigen::Isometry3d::Identity(), opt);
+    opt.neighbor_search = NeighborSearch::VoxelMap;
+    const RegistrationResult vm = register_clouds(p.source, p.target, Eigen::Isometry3d::Identity(), opt);
+    const test::PoseError e = test::pose_error(vm.T_target_source, kd.T_target_source);
+    EXPECT_TRUE(vm.converged) << method_name(m);
+    EXPECT_LT(e.rotation_deg, 0.01) << method_name(m);
+    EXPECT_LT(e.translation_m, 0.001) << method_name(m);
+  }
+}
+
 TEST(StanfordBunny, Bun045OntoBun000FromPerturbedReference) {
   const std::string dir = test::data_path("pointclouds/stanford_bunny_scans/");
   const io::PointCloud bun000 = io::read_point_cloud(dir + "bun000.ply");
