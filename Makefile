@@ -6,10 +6,13 @@ MAKEFLAGS += --no-print-directory
 GEOREG_DATA ?= $(abspath ../shared/data)
 export GEOREG_DATA
 
-.PHONY: deps configure build test bench demo clean
+.PHONY: deps bench-deps configure build test bench demo clean
 
 deps:
 	@bash scripts/install-deps.sh
+
+bench-deps:
+	@bash scripts/install-deps.sh --bench
 
 configure: deps
 	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DCMAKE_EXPORT_COMPILE_COMMANDS=ON > /dev/null
@@ -20,7 +23,8 @@ build: configure
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
-bench: configure
+bench: bench-deps configure
+	@cmake -S . -B $(BUILD_DIR) > /dev/null  # re-run so a freshly installed PCL / Open3D is found
 	@cmake --build $(BUILD_DIR) -j $(JOBS) --target georeg_bench
 	@$(BUILD_DIR)/bench/georeg_bench --data $(GEOREG_DATA)
 

@@ -4,8 +4,12 @@
 # PCL's features component pulls in 2d, whose optional VTK dependency drags in Debian's VTK config,
 # which fails here on a missing MPI::MPI_C target; none of the classes used here needs VTK.
 set(CMAKE_DISABLE_FIND_PACKAGE_VTK ON)
-find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree search filters features registration)
-find_package(Open3D REQUIRED)  # Debian's config exports the imported target Open3D::Open3D
+find_package(PCL 1.13 QUIET COMPONENTS common kdtree search filters features registration)
+find_package(Open3D QUIET)  # Debian's config exports the imported target Open3D::Open3D
+if(NOT PCL_FOUND OR NOT Open3D_FOUND)
+  message(STATUS "bench/: PCL or Open3D not found, georeg_bench not configured (make bench installs them)")
+  return()
+endif()
 
 add_executable(georeg_bench EXCLUDE_FROM_ALL
   bench_registration.cpp

@@ -1,14 +1,21 @@
 #!/usr/bin/env bash
-# Installs every Debian package georeg's build, tests and benchmarks need. Idempotent: packages
-# already present are left alone, and apt is not touched at all when nothing is missing.
+# Installs the Debian packages georeg's build and tests need; with --bench also the peers that
+# bench/ measures against (PCL, Open3D). Idempotent: packages already present are left alone, and
+# apt is not touched at all when nothing is missing.
+#   scripts/install-deps.sh            build + tests (make test, make demo)
+#   scripts/install-deps.sh --bench    also PCL and Open3D (make bench)
 set -euo pipefail
 
 PACKAGES=(
   build-essential cmake ccache pkg-config
   libeigen3-dev libnanoflann-dev libcli11-dev libgtest-dev nlohmann-json3-dev
-  # peers for bench/ (and PCL's io for the bench reference figures)
-  libpcl-dev libopen3d-dev
 )
+for arg in "$@"; do
+  case "$arg" in
+    --bench) PACKAGES+=(libpcl-dev libopen3d-dev) ;;
+    *) echo "install-deps: unknown option '$arg' (expected --bench)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${PACKAGES[@]}"; do
