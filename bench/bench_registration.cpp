@@ -164,8 +164,8 @@ const TimedRun* find_row(const std::vector<TimedRun>& rows, const std::string& i
 void print_main_table(const std::vector<TimedRun>& rows, const std::vector<int>& threads,
                       const Eigen::Isometry3d& T_ref) {
   std::printf("| method | implementation | class / function | threads | median ms | iterations "
-              "| rot err (deg) | trans err (m) | peer ms / georeg ms |\n");
-  std::printf("|---|---|---|---:|---:|---:|---:|---:|---:|\n");
+              "| rot err (deg) | trans err (m) | georeg / peer | peer / georeg |\n");
+  std::printf("|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const std::string& m : kMethods) {
     for (const int n : threads) {
       const TimedRun* base = find_row(rows, "georeg", m, n);
@@ -174,17 +174,20 @@ void print_main_table(const std::vector<TimedRun>& rows, const std::vector<int>&
         for (const TimedRun& r : rows) {
           if (r.implementation != impl || r.method != m || r.threads != n) continue;
           const auto [rot, trans] = pose_error(r.T_target_source, T_ref);
-          std::string ratio = "—";
+          // Both directions: the time ratio georeg / peer (< 1: georeg faster) and its inverse,
+          // the speed-up the "n times faster" figures are stated in.
+          std::string ratio = "—", speedup = "—";
           if (r.implementation == "georeg") {
-            ratio = "1.00";
+            ratio = speedup = "1.00";
           } else if (base) {
-            ratio = fmt("%.2f", r.median_ms / base->median_ms);
+            ratio = fmt("%.2f", base->median_ms / r.median_ms);
+            speedup = fmt("%.2f", r.median_ms / base->median_ms);
           }
           const std::string iterations = r.iterations < 0 ? "—" : std::to_string(r.iterations);
-          std::printf("| %s | %s | %s | %d | %s | %s | %s | %s | %s |\n", m.c_str(), impl,
+          std::printf("| %s | %s | %s | %d | %s | %s | %s | %s | %s | %s |\n", m.c_str(), impl,
                       r.variant.c_str(), r.threads, fmt("%.1f", r.median_ms).c_str(),
                       iterations.c_str(), fmt("%.3f", rot).c_str(), fmt("%.4f", trans).c_str(),
-                      ratio.c_str());
+                      ratio.c_str(), speedup.c_str());
         }
       }
     }
