@@ -333,6 +333,52 @@ TEST(Options, ValidateNamesTheBadField) {
   EXPECT_THROW(parse_method("sicp"), std::invalid_argument);
 }
 
+// Does the covariance tell the truth? Thirty noise realisations of a simulated scene (independent
+// samples in source and target, 5 mm noise): the spread of the estimates against the mean
+// predicted covariance. Measured: plane sd ratio (empirical / predicted) 1.0-1.4 with a
+// sub-millimetre bias from resampling; GICP 2.1; ICP 2-4; NDT 5-7 (docs/registration.md). The
+// test pins the two usable ones so a regression shows; the others are documented as optimistic.
+TEST(CovarianceTruth, MonteCarloSpreadAgainstPredictedCovariance) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.translation() << 0.2, 0.1, 0.03;
+  for (Method m : {Method::PointToPlane, Method::GICP}) {
+    const int n = 30;
+    std::vector<Vector6d> errors;
+    Matrix6d predicted = Matrix6d::Zero();
+    for (int k = 0; k < n; ++k) {
+      const io::PointCloud target = simulated_scene(2000, 100 + k, 0.005);
+      const io::PointCloud source = transformed(simulated_scene(2000, 500 + k, 0.005), T.inverse());
+      RegistrationOptions opt;
+      opt.method = m;
+      opt.voxel_size = 0.1;
+      opt.max_correspondence_distance = 0.3;
+      const RegistrationResult r = register_clouds(source, target, Eigen::Isometry3d::Identity(), opt);
+      ASSERT_TRUE(r.converged);
+      ASSERT_EQ(r.origin.norm(), 0.0);  // the tangent below is then the result's own
+      const Eigen::Isometry3d E = T.inverse() * r.T_target_source;
+      const Eigen::AngleAxisd aa(E.linear());
+      Vector6d d;
+      d << aa.axis() * aa.angle(), E.translation();
+      errors.push_back(d);
+      predicted += r.covariance / n;
+    }
+    Vector6d mean = Vector6d::Zero();
+    for (const auto& e : errors) mean += e / n;
+    Matrix6d empirical = Matrix6d::Zero();
+    for (const auto& e : errors) empirical += (e - mean) * (e - mean).transpose() / (n - 1);
+    const double ratio_rot = std::sqrt(empirical.topLeftCorner<3, 3>().trace() / predicted.topLeftCorner<3, 3>().trace());
+    const double ratio_trans =
+        std::sqrt(empirical.bottomRightCorner<3, 3>().trace() / predicted.bottomRightCorner<3, 3>().trace());
+    RecordProperty(std::string(method_name(m)) + "_sd_ratio", std::to_string(ratio_rot) + " rot, " +
+                                                                  std::to_string(ratio_trans) + " trans");
+    EXPECT_GT(ratio_rot, 0.5) << method_name(m);
+    EXPECT_LT(ratio_rot, 3.0) << method_name(m);
+    EXPECT_GT(ratio_trans, 0.5) << method_name(m);
+    EXPECT_LT(ratio_trans, 3.0) << method_name(m);
+  }
+}
+
 TEST(Determinism, ResultIsBitIdenticalForAnyThreadCount) {
   const io::PointCloud target = simulated_scene(4000, 9, 0.01);
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
