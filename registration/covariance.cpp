@@ -2,6 +2,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace georeg::registration {
@@ -21,9 +23,24 @@ std::vector<Eigen::Matrix3d> estimate_covariances(const std::vector<Eigen::Vecto
   {
     std::vector<std::uint32_t> idx(k);
     std::vector<double> d2(k);
+    // Consecutive points are usually close (scan order, voxel order). The k neighbours of the
+    // previous point lie within r_prev + |p - p_prev| of this one (triangle inequality), so that
+    // radius bounds the search exactly and prunes it from the start.
+    bool have_prev = false;
+    Eigen::Vector3d prev = Eigen::Vector3d::Zero();
+    double prev_radius = 0.0;
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t found = tree.knn(points[i], k, idx.data(), d2.data());
+      double bound = std::numeric_limits<double>::infinity();
+      if (have_prev) {
+        const double r = prev_radius + (points[i] - prev).norm();
+        bound = r * r * (1.0 + 1e-9) + 1e-300;  // the k-th point itself must pass the strict test
+      }
+      std::size_t found = tree.knn(points[i], k, idx.data(), d2.data(), bound);
+      if (found < k && have_prev) found = tree.knn(points[i], k, idx.data(), d2.data());  // rounding guard
+      have_prev = found == k;
+      prev = points[i];
+      prev_radius = have_prev ? std::sqrt(d2[k - 1]) : 0.0;
       if (found < 3) {
         covs[i] = Eigen::Matrix3d::Identity();
         continue;

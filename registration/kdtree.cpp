@@ -96,11 +96,11 @@ bool KdTree::nearest_hinted(const Eigen::Vector3d& query, std::uint32_t& hint, d
   return nearest(query, hint, sq_dist, max_sq);
 }
 
-std::size_t KdTree::knn(const Eigen::Vector3d& query, std::size_t k, std::uint32_t* indices,
-                        double* sq_dists) const {
+std::size_t KdTree::knn(const Eigen::Vector3d& query, std::size_t k, std::uint32_t* indices, double* sq_dists,
+                        double max_sq) const {
   if (nodes_.empty() || k == 0) return 0;
   std::size_t count = 0;
-  double bound = std::numeric_limits<double>::infinity();
+  double bound = max_sq;
   search(0, query.data(), bound, [&](std::uint32_t i, double d) {
     // Insertion into the sorted list; the bound is the k-th distance once the list is full.
     std::size_t pos = count < k ? count++ : k - 1;

@@ -37,10 +37,11 @@ class KdTree {
   bool nearest_hinted(const Eigen::Vector3d& query, std::uint32_t& hint, double& sq_dist,
                       double max_sq) const;
 
-  /// Up to k nearest points, sorted by distance; returns how many were found (< k if the cloud is
-  /// smaller). `indices` and `sq_dists` must hold k entries.
-  std::size_t knn(const Eigen::Vector3d& query, std::size_t k, std::uint32_t* indices,
-                  double* sq_dists) const;
+  /// Up to k nearest points closer than sqrt(max_sq), sorted by distance; returns how many were
+  /// found (< k if the cloud is smaller or the bound excludes them). `indices` and `sq_dists` must
+  /// hold k entries. A bound known to hold k points (see estimate_covariances) prunes the search.
+  std::size_t knn(const Eigen::Vector3d& query, std::size_t k, std::uint32_t* indices, double* sq_dists,
+                  double max_sq = std::numeric_limits<double>::infinity()) const;
 
  private:
   struct Node {
