@@ -25,3 +25,10 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/io/CMakeLists.txt)
 endif()
 add_subdirectory(registration)
 add_subdirectory(cli)
+
+# libFuzzer targets for the io point-cloud readers: Clang only, off by default, not run in CI
+# (docs/fuzzing.md).
+option(GEOREG_FUZZ "Build the libFuzzer targets in tests/fuzz (needs Clang)" OFF)
+if(GEOREG_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -179,6 +179,26 @@ TEST(BadInput, PlyDataErrors) {
   expect_input_error([&] { read_ply(dir.write("fixed.ply", fixed)); }, {"fixed.ply", "element 'camera' record 2", "truncated"});
 }
 
+// Found by tests/fuzz (fuzz_ply): a binary file with an element of 0 records and no properties
+// before the vertices divided by its record size of 0 (SIGFPE). Legal PLY: it must read.
+TEST(BadInput, PlyEmptyElementWithoutPropertiesBeforeVertex) {
+  test::ScratchDir dir;
+  const std::string header = "element empty 0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+                             "end_header\n";
+  const float xyz[3] = {1.0f, -2.0f, 3.5f};
+  std::string binary(sizeof(xyz), '\0');
+  std::memcpy(binary.data(), xyz, sizeof(xyz));
+  for (const std::string& text : {"ply\nformat binary_little_endian 1.0\n" + header + binary,
+                                  "ply\nformat ascii 1.0\n" + header + "1 -2 3.5\n"}) {
+    const PointCloud from_file = read_ply(dir.write("empty_element.ply", text));
+    const PointCloud from_bytes = read_ply_bytes(text, "empty_element.ply");
+    for (const PointCloud* c : {&from_file, &from_bytes}) {
+      ASSERT_EQ(c->size(), 1u);
+      EXPECT_EQ(c->points[0], Eigen::Vector3d(1.0, -2.0, 3.5));
+    }
+  }
+}
+
 TEST(BadInput, KittiSizeNamedInMessage) {
   test::ScratchDir dir;
   expect_input_error([&] { read_kitti_bin(dir.write("odd.bin", std::string(33, '\0'))); },

@@ -192,6 +192,9 @@ TEST(KdTree, NearestAndKnnAgreeWithBruteForce) {
     EXPECT_EQ(j, brute[0].second);
     ASSERT_EQ(tree.knn(query, 8, idx, d2), 8u);
     for (int k = 0; k < 8; ++k) EXPECT_DOUBLE_EQ(d2[k], brute[k].first);
+    // A bound between the 6th and 7th distance keeps exactly six.
+    ASSERT_EQ(tree.knn(query, 8, idx, d2, 0.5 * (brute[5].first + brute[6].first)), 6u);
+    for (int k = 0; k < 6; ++k) EXPECT_EQ(idx[k], brute[k].second);
   }
 }
 
