@@ -27,7 +27,7 @@ std::string read_file_bytes(const std::string& path, const char* expected) {
   struct stat st {};
   if (::fstat(file.fd, &st) != 0) throw InputError(path, "", std::string("cannot stat file: ") + std::strerror(errno));
   if (!S_ISREG(st.st_mode)) throw InputError(path, "", "not a regular file");
-  if (st.st_size == 0) throw InputError(path, "", std::string("file is empty, expected ") + expected);
+  if (st.st_size == 0) require_non_empty(std::string_view(), path, expected);  // throws
 
   std::string bytes(static_cast<std::size_t>(st.st_size), '\0');
   std::size_t done = 0;
@@ -40,6 +40,10 @@ std::string read_file_bytes(const std::string& path, const char* expected) {
   }
   bytes.resize(done);
   return bytes;
+}
+
+void require_non_empty(std::string_view bytes, const std::string& name, const char* expected) {
+  if (bytes.empty()) throw InputError(name, "", std::string("file is empty, expected ") + expected);
 }
 
 void write_file_bytes(const std::string& path, const std::string& bytes) {

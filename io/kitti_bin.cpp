@@ -9,6 +9,7 @@ namespace georeg::io {
 
 namespace {
 constexpr std::size_t kRecordBytes = 16;
+constexpr const char* kKittiExpected = "float32 x y z reflectance records";
 
 std::vector<BinaryField> kitti_layout() {
   std::size_t stride = 0;
@@ -18,9 +19,13 @@ std::vector<BinaryField> kitti_layout() {
 }  // namespace
 
 PointCloud read_kitti_bin(const std::string& path) {
-  const std::string bytes = read_file_bytes(path, "float32 x y z reflectance records");
+  return read_kitti_bin_bytes(read_file_bytes(path, kKittiExpected), path);
+}
+
+PointCloud read_kitti_bin_bytes(std::string_view bytes, const std::string& name) {
+  require_non_empty(bytes, name, kKittiExpected);
   if (bytes.size() % kRecordBytes != 0) {
-    throw InputError(path, "",
+    throw InputError(name, "",
                      "file size " + std::to_string(bytes.size()) +
                          " bytes is not a multiple of 16 (float32 x y z reflectance per point): truncated or not a KITTI scan");
   }

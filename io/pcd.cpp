@@ -400,16 +400,20 @@ void read_compressed(const std::string& path, std::string_view bytes, const PcdH
   }
 }
 
+constexpr const char* kPcdExpected = "a PCD header";
+
 }  // namespace
 
-PointCloud read_pcd(const std::string& path) {
-  const std::string bytes = read_file_bytes(path, "a PCD header");
-  const PcdHeader h = parse_header(path, bytes);
+PointCloud read_pcd(const std::string& path) { return read_pcd_bytes(read_file_bytes(path, kPcdExpected), path); }
+
+PointCloud read_pcd_bytes(std::string_view bytes, const std::string& name) {
+  require_non_empty(bytes, name, kPcdExpected);
+  const PcdHeader h = parse_header(name, bytes);
   PointCloud cloud;
   switch (h.data) {
-    case DataKind::Ascii: read_ascii(path, bytes, h, cloud); break;
-    case DataKind::Binary: read_binary(path, bytes, h, cloud); break;
-    case DataKind::Compressed: read_compressed(path, bytes, h, cloud); break;
+    case DataKind::Ascii: read_ascii(name, bytes, h, cloud); break;
+    case DataKind::Binary: read_binary(name, bytes, h, cloud); break;
+    case DataKind::Compressed: read_compressed(name, bytes, h, cloud); break;
   }
   return cloud;
 }

@@ -15,11 +15,16 @@
 #include "io/point_cloud_io.hpp"
 
 #include <string>
+#include <string_view>
 
 namespace georeg::io {
 
 /// Throws InputError naming the file and the header line / data line / point on bad input.
 PointCloud read_pcd(const std::string& path);
+
+/// read_pcd on a PCD file already in memory (read_pcd reads the file, then calls this). `name`
+/// stands for the file in error messages. Throws InputError on bad input, empty `bytes` included.
+PointCloud read_pcd_bytes(std::string_view bytes, const std::string& name);
 
 /// Throws InputError (leaving no file) if Float32 is forced on coordinates it would damage.
 void write_pcd(const std::string& path, const PointCloud& cloud, const WriteOptions& options = {});

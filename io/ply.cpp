@@ -341,6 +341,9 @@ class ByteCursor {
 };
 
 void skip_binary_element(const PlyElement& e, ByteCursor& cur) {
+  // No records, no bytes. Such an element may also have no properties (a record size of 0, which
+  // the jump below would divide by): found by tests/fuzz, see test_bad_input.cpp.
+  if (e.count == 0) return;
   if (!e.has_list()) {  // fixed-size records: one jump
     cur.skip(e.count, e.min_record_bytes(), Where{&e, 0, nullptr});
     return;
@@ -405,16 +408,20 @@ void read_binary(const std::string& path, std::string_view bytes, const PlyHeade
   decode_records(compact.data(), stride, n, layout, endian, cloud);
 }
 
+constexpr const char* kPlyExpected = "a PLY header";
+
 }  // namespace
 
-PointCloud read_ply(const std::string& path) {
-  const std::string bytes = read_file_bytes(path, "a PLY header");
-  const PlyHeader h = parse_header(path, bytes);
+PointCloud read_ply(const std::string& path) { return read_ply_bytes(read_file_bytes(path, kPlyExpected), path); }
+
+PointCloud read_ply_bytes(std::string_view bytes, const std::string& name) {
+  require_non_empty(bytes, name, kPlyExpected);
+  const PlyHeader h = parse_header(name, bytes);
   PointCloud cloud;
   if (h.format == PlyFormat::Ascii) {
-    read_ascii(path, bytes, h, cloud);
+    read_ascii(name, bytes, h, cloud);
   } else {
-    read_binary(path, bytes, h, cloud);
+    read_binary(name, bytes, h, cloud);
   }
   return cloud;
 }

@@ -41,8 +41,14 @@ Eigen::Isometry3d uos_pose_to_georeg(const Eigen::Matrix4d& T_uos_cm) {
   return out;
 }
 
-PointCloud read_uos_3d(const std::string& path) {
-  const std::string bytes = read_file_bytes(path, "3DTK uos lines 'x y z' in cm");
+namespace {
+constexpr const char* kUosExpected = "3DTK uos lines 'x y z' in cm";
+}  // namespace
+
+PointCloud read_uos_3d(const std::string& path) { return read_uos_3d_bytes(read_file_bytes(path, kUosExpected), path); }
+
+PointCloud read_uos_3d_bytes(std::string_view bytes, const std::string& name) {
+  require_non_empty(bytes, name, kUosExpected);
   PointCloud cloud;
   const std::size_t max_points = count_lines(bytes);  // an upper bound from the real file
   allocate_fields(cloud, max_points, {});
@@ -64,14 +70,14 @@ PointCloud read_uos_3d(const std::string& path) {
       if (columns == 4) cloud.intensity.assign(max_points, 0.0f);
     }
     if (tok.size() < columns) {
-      throw InputError(path, record(),
+      throw InputError(name, record(),
                        "found " + std::to_string(tok.size()) + " values, expected " + std::to_string(columns) +
                            (columns == 4 ? " (x y z reflectance, as on the first point line)" : " (x y z in cm)"));
     }
     double v[4] = {};
     for (std::size_t k = 0; k < columns; ++k) {
       if (!parse_double(tok[k], v[k])) {
-        throw InputError(path, record(), "value " + std::to_string(k + 1) + " is " + quoted(tok[k]) + ", expected a number");
+        throw InputError(name, record(), "value " + std::to_string(k + 1) + " is " + quoted(tok[k]) + ", expected a number");
       }
     }
     cloud.points[n] = uos_point_to_georeg({v[0], v[1], v[2]});

@@ -21,6 +21,7 @@
 #include <Eigen/Geometry>
 
 #include <string>
+#include <string_view>
 
 namespace georeg::io {
 
@@ -46,6 +47,10 @@ Eigen::Isometry3d uos_pose_to_georeg(const Eigen::Matrix4d& T_uos_cm);
 /// Reads a .3d file, converted to georeg's frame and metres. Throws InputError naming the file
 /// and line on bad input.
 PointCloud read_uos_3d(const std::string& path);
+
+/// read_uos_3d on a .3d file already in memory (read_uos_3d reads the file, then calls this).
+/// `name` stands for the file in error messages.
+PointCloud read_uos_3d_bytes(std::string_view bytes, const std::string& name);
 
 /// Writes "x y z [reflectance]" in uos coordinates [cm] (reflectance column if the cloud has intensity).
 void write_uos_3d(const std::string& path, const PointCloud& cloud);

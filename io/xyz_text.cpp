@@ -46,10 +46,16 @@ const char* text_name(FieldTarget t) {
   }
 }
 
+constexpr const char* kXyzExpected = "lines of 'x y z [intensity]'";
+
 }  // namespace
 
 PointCloud read_xyz_text(const std::string& path) {
-  const std::string bytes = read_file_bytes(path, "lines of 'x y z [intensity]'");
+  return read_xyz_text_bytes(read_file_bytes(path, kXyzExpected), path);
+}
+
+PointCloud read_xyz_text_bytes(std::string_view bytes, const std::string& name) {
+  require_non_empty(bytes, name, kXyzExpected);
   std::vector<FieldTarget> columns;  // empty until the first non-comment line
   std::size_t needed = 0;            // values a line must have: up to the last kept column
   PointCloud cloud;
@@ -67,7 +73,7 @@ PointCloud read_xyz_text(const std::string& path) {
       double probe = 0.0;
       const bool header = !parse_double(tok[0], probe);
       if (header) {
-        columns = columns_from_header(path, lines.line_number(), tok);
+        columns = columns_from_header(name, lines.line_number(), tok);
       } else {
         columns = {FieldTarget::X, FieldTarget::Y, FieldTarget::Z};
         if (tok.size() >= 4) columns.push_back(FieldTarget::Intensity);
@@ -79,14 +85,14 @@ PointCloud read_xyz_text(const std::string& path) {
       if (header) continue;
     }
     if (tok.size() < needed) {
-      throw InputError(path, record(),
+      throw InputError(name, record(),
                        "found " + std::to_string(tok.size()) + " values, expected at least " + std::to_string(needed));
     }
     for (std::size_t k = 0; k < needed; ++k) {
       if (columns[k] == FieldTarget::Skip) continue;
       double v = 0.0;
       if (!parse_double(tok[k], v)) {
-        throw InputError(path, record(),
+        throw InputError(name, record(),
                          "column " + std::to_string(k + 1) + " ('" + field_name(columns[k]) + "') is " + quoted(tok[k]) +
                              ", expected a number");
       }

@@ -13,11 +13,16 @@
 #include "io/point_cloud.hpp"
 
 #include <string>
+#include <string_view>
 
 namespace georeg::io {
 
 /// Throws InputError naming the file and line on bad input.
 PointCloud read_xyz_text(const std::string& path);
+
+/// read_xyz_text on text already in memory (read_xyz_text reads the file, then calls this).
+/// `name` stands for the file in error messages.
+PointCloud read_xyz_text_bytes(std::string_view bytes, const std::string& name);
 
 void write_xyz_text(const std::string& path, const PointCloud& cloud);
 
