@@ -92,4 +92,21 @@ void encode_records(const PointCloud& cloud, const std::vector<BinaryField>& fie
   }
 }
 
+void append_data_section(std::string& out, const PointCloud& cloud, const std::vector<BinaryField>& fields,
+                         std::size_t stride, bool binary) {
+  if (binary) {
+    std::string body;
+    encode_records(cloud, fields, stride, body);
+    out += body;
+    return;
+  }
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    for (std::size_t k = 0; k < fields.size(); ++k) {
+      if (k > 0) out += ' ';
+      append_field_text(out, cloud, i, fields[k].target, fields[k].type);
+    }
+    out += '\n';
+  }
+}
+
 }  // namespace georeg::io

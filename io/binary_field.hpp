@@ -62,4 +62,9 @@ void decode_records(const char* data, std::size_t stride, std::size_t n, const s
 void encode_records(const PointCloud& cloud, const std::vector<BinaryField>& fields, std::size_t stride,
                     std::string& out);
 
+/// Appends the data section shared by the PCD and PLY writers: little-endian records, or one text
+/// line per point with the fields separated by single spaces.
+void append_data_section(std::string& out, const PointCloud& cloud, const std::vector<BinaryField>& fields,
+                         std::size_t stride, bool binary);
+
 }  // namespace georeg::io

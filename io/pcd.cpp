@@ -435,21 +435,8 @@ void write_pcd(const std::string& path, const PointCloud& cloud, const WriteOpti
   for (std::size_t k = 0; k < fields.size(); ++k) out += " 1";
   const std::string n = std::to_string(cloud.size());
   out += "\nWIDTH " + n + "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + n + "\nDATA ";
-  if (options.binary) {
-    out += "binary\n";
-    std::string body;
-    encode_records(cloud, fields, stride, body);
-    out += body;
-  } else {
-    out += "ascii\n";
-    for (std::size_t i = 0; i < cloud.size(); ++i) {
-      for (std::size_t k = 0; k < fields.size(); ++k) {
-        if (k > 0) out += ' ';
-        append_field_text(out, cloud, i, fields[k].target, fields[k].type);
-      }
-      out += '\n';
-    }
-  }
+  out += options.binary ? "binary\n" : "ascii\n";
+  append_data_section(out, cloud, fields, stride, options.binary);
   write_file_bytes(path, out);
 }
 

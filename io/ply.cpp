@@ -440,19 +440,7 @@ void write_ply(const std::string& path, const PointCloud& cloud, const WriteOpti
     out += std::string("property ") + ply_type_name(f.type) + " " + field_name(f.target) + "\n";
   }
   out += "end_header\n";
-  if (options.binary) {
-    std::string body;
-    encode_records(cloud, fields, stride, body);
-    out += body;
-  } else {
-    for (std::size_t i = 0; i < cloud.size(); ++i) {
-      for (std::size_t k = 0; k < fields.size(); ++k) {
-        if (k > 0) out += ' ';
-        append_field_text(out, cloud, i, fields[k].target, fields[k].type);
-      }
-      out += '\n';
-    }
-  }
+  append_data_section(out, cloud, fields, stride, options.binary);
   write_file_bytes(path, out);
 }
 
