@@ -46,6 +46,7 @@ const std::vector<std::string> kMethods = {"icp", "plane", "gicp", "ndt"};
 struct Args {
   std::string data;
   int runs = 7;
+  int rounds = 3;
   std::vector<int> threads = {1, 2};
   std::string only;  ///< empty: all implementations
   std::string json;
@@ -72,13 +73,14 @@ RunOutcome run_georeg_once(const io::PointCloud& source, const io::PointCloud& t
 }
 
 std::vector<TimedRun> run_georeg(const io::PointCloud& source, const io::PointCloud& target,
-                                 const std::vector<int>& threads, const BenchParams& p) {
+                                 const std::vector<std::string>& methods, const std::vector<int>& threads,
+                                 const BenchParams& p) {
   // Downsampled sizes for the report only (untimed; register_clouds shifts to a local origin
   // first, so its voxel boundaries may differ by a few points).
   const std::size_t ns = reg::voxel_downsample(source, p.voxel_size).size();
   const std::size_t nt = reg::voxel_downsample(target, p.voxel_size).size();
   std::vector<TimedRun> rows;
-  for (const std::string& m : kMethods) {
+  for (const std::string& m : methods) {
     for (const int n : threads) {
       reg::RegistrationOptions o;  // georeg's defaults otherwise (coarse-to-fine gate, LM)
       o.method = reg::parse_method(m);
@@ -344,19 +346,36 @@ int run(const Args& a) {
   p.runs = a.runs;
   const double load_before = load_average();
 
+  // This VM's speed drifts by tens of percent over a minute, so the implementations of one method
+  // run back to back, and the whole sweep is repeated `rounds` times: a cell's median is taken
+  // over the timed runs of every round, so a slow spell hits every implementation alike.
   std::vector<TimedRun> rows;
   auto append = [&rows](std::vector<TimedRun> more) {
-    for (TimedRun& r : more) rows.push_back(std::move(r));
+    for (TimedRun& r : more) {
+      auto same = std::find_if(rows.begin(), rows.end(), [&](const TimedRun& x) {
+        return x.implementation == r.implementation && x.variant == r.variant && x.threads == r.threads;
+      });
+      if (same == rows.end()) {
+        rows.push_back(std::move(r));
+        continue;
+      }
+      same->run_ms.insert(same->run_ms.end(), r.run_ms.begin(), r.run_ms.end());
+      same->median_ms = median(same->run_ms);
+    }
   };
-  if (wanted(a, "georeg")) append(run_georeg(source, target, a.threads, p));
-  if (wanted(a, "pcl")) append(run_pcl(source, target, kMethods, p));
-  if (wanted(a, "open3d")) append(run_open3d(source, target, {"icp", "plane", "gicp"}, a.threads, p));
+  for (int round = 0; round < a.rounds; ++round) {
+    for (const std::string& m : kMethods) {
+      if (wanted(a, "georeg")) append(run_georeg(source, target, {m}, a.threads, p));
+      if (wanted(a, "pcl")) append(run_pcl(source, target, {m}, p));
+      if (wanted(a, "open3d") && m != "ndt") append(run_open3d(source, target, {m}, a.threads, p));
+    }
+  }
 
   std::printf("Pair: %s (source %zu, target %zu points). Each run: voxel grid %.2f m on the raw "
               "clouds + normals / covariances (k = %d) + alignment from identity; gate %.1f m, "
-              "at most %d iterations; median of %d runs after 1 warm-up.\n\n",
+              "at most %d iterations; median of %d runs after 1 warm-up, pooled over %d rounds.\n\n",
               pair.string().c_str(), source.size(), target.size(), p.voxel_size,
-              p.num_neighbors, p.max_correspondence_distance, p.max_iterations, p.runs);
+              p.num_neighbors, p.max_correspondence_distance, p.max_iterations, p.runs, a.rounds);
   print_main_table(rows, a.threads, T_ref);
 
   print_notes(rows, p);
@@ -410,6 +429,8 @@ int main(int argc, char** argv) {
   CLI::App app{"georeg_bench: georeg fine registration vs PCL 1.13 and Open3D 0.16"};
   app.add_option("--data", a.data, "shared data folder (default: $GEOREG_DATA, else ../shared/data)");
   app.add_option("--runs", a.runs, "timed runs per cell, after one warm-up")->check(CLI::PositiveNumber);
+  app.add_option("--rounds", a.rounds, "sweeps over all implementations; medians pool every round")
+      ->check(CLI::PositiveNumber);
   app.add_option("--threads", a.threads, "comma-separated thread counts")
       ->delimiter(',')
       ->check(CLI::PositiveNumber);
