@@ -24,6 +24,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/io/CMakeLists.txt)
   add_subdirectory(io)
 endif()
 add_subdirectory(registration)
+add_subdirectory(trajectory)
 add_subdirectory(cli)
 
 # libFuzzer targets for the io point-cloud readers: Clang only, off by default, not run in CI

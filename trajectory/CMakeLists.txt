@@ -1,6 +1,24 @@
-# Trajectory estimation (sensor ingest, geodesy, filters) arrives with the trajectory issues;
-# the target exists now so the module graph of DESIGN.md is in place.
-add_library(georeg_trajectory INTERFACE)
+# Trajectory estimation: geodesy now; sensor ingest, synchronisation and filters arrive with the
+# trajectory issues.
+
+# GeographicLib: a source install ships a CMake config with the GeographicLib::GeographicLib target;
+# Debian's libgeographiclib-dev ships only a Find module outside CMake's module path
+# (/usr/share/cmake/geographiclib), so fall back to finding header and library directly.
+find_package(GeographicLib 2 CONFIG QUIET)
+if(NOT TARGET GeographicLib::GeographicLib)
+  find_path(GeographicLib_INCLUDE_DIR GeographicLib/UTMUPS.hpp REQUIRED)
+  find_library(GeographicLib_LIBRARY NAMES GeographicLib REQUIRED)
+  add_library(GeographicLib::GeographicLib UNKNOWN IMPORTED)
+  set_target_properties(GeographicLib::GeographicLib PROPERTIES
+    IMPORTED_LOCATION ${GeographicLib_LIBRARY}
+    INTERFACE_INCLUDE_DIRECTORIES ${GeographicLib_INCLUDE_DIR})
+  message(STATUS "GeographicLib: ${GeographicLib_LIBRARY}")
+endif()
+
+add_library(georeg_trajectory
+  geodesy.cpp
+)
 add_library(georeg::trajectory ALIAS georeg_trajectory)
-target_include_directories(georeg_trajectory INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(georeg_trajectory INTERFACE georeg::io Eigen3::Eigen)
+target_include_directories(georeg_trajectory PUBLIC ${PROJECT_SOURCE_DIR})
+# GeographicLib is PUBLIC: the module is built on it (DESIGN.md), and tests check against it.
+target_link_libraries(georeg_trajectory PUBLIC georeg::io Eigen3::Eigen GeographicLib::GeographicLib)
