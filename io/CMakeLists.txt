@@ -9,6 +9,10 @@ add_library(georeg_io
   file_buffer.cpp
   kitti_bin.cpp
   lzf.cpp
+  nmea.cpp
+  nmea_field.cpp
+  nmea_sentence.cpp
+  nmea_time.cpp
   pcd.cpp
   ply.cpp
   text_parse.cpp

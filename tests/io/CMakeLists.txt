@@ -8,4 +8,5 @@ georeg_add_test(test_io
     test_lzf.cpp
     test_round_trip.cpp
     test_bad_input.cpp
-  LIBS georeg::io)
+    test_nmea.cpp
+  LIBS georeg::io nlohmann_json::nlohmann_json)
