@@ -16,7 +16,9 @@ if(NOT TARGET GeographicLib::GeographicLib)
 endif()
 
 add_library(georeg_trajectory
+  distributions.cpp
   geodesy.cpp
+  interval_statistics.cpp
 )
 add_library(georeg::trajectory ALIAS georeg_trajectory)
 target_include_directories(georeg_trajectory PUBLIC ${PROJECT_SOURCE_DIR})

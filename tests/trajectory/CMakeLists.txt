@@ -1,1 +1,2 @@
 georeg_add_test(test_geodesy SOURCES test_geodesy.cpp LIBS georeg::trajectory)
+georeg_add_test(test_statistics SOURCES test_statistics.cpp LIBS georeg::trajectory)

@@ -1,0 +1,23 @@
+#pragma once
+// Quantiles of the distributions the statistical tests and confidence intervals need: standard
+// normal and Student-t. Written here because no Debian library in the build provides them (Boost
+// is not a dependency). Student-t via the regularised incomplete beta function I_x(a, b), evaluated
+// by its continued fraction (Lentz's method; Press et al., Numerical Recipes, 3rd ed., sec. 6.4),
+// and inverted by safeguarded bisection-Newton; the normal quantile by Acklam's rational
+// approximation refined with one Halley step on erfc (relative error < 1e-15).
+
+namespace georeg::trajectory {
+
+/// Phi^-1(p) for 0 < p < 1. Throws std::invalid_argument otherwise.
+double normal_quantile(double p);
+
+/// Regularised incomplete beta I_x(a, b), a, b > 0, 0 <= x <= 1.
+double incomplete_beta(double a, double b, double x);
+
+/// CDF of Student's t with `dof` > 0 degrees of freedom.
+double student_t_cdf(double t, double dof);
+
+/// t such that student_t_cdf(t, dof) = p, for 0 < p < 1 and dof > 0.
+double student_t_quantile(double p, double dof);
+
+}  // namespace georeg::trajectory
