@@ -9,4 +9,5 @@ georeg_add_test(test_io
     test_round_trip.cpp
     test_bad_input.cpp
     test_nmea.cpp
+    test_gnss_fix_csv.cpp
   LIBS georeg::io nlohmann_json::nlohmann_json)
