@@ -19,6 +19,11 @@ add_library(georeg_trajectory
   distributions.cpp
   geodesy.cpp
   interval_statistics.cpp
+  interpolation.cpp
+  latency.cpp
+  npy.cpp
+  time_checks.cpp
+  time_series.cpp
 )
 add_library(georeg::trajectory ALIAS georeg_trajectory)
 target_include_directories(georeg_trajectory PUBLIC ${PROJECT_SOURCE_DIR})
