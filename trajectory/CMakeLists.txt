@@ -16,6 +16,7 @@ if(NOT TARGET GeographicLib::GeographicLib)
 endif()
 
 add_library(georeg_trajectory
+  baseline_calibration.cpp
   distributions.cpp
   geodesy.cpp
   interval_statistics.cpp
