@@ -2,6 +2,8 @@ add_executable(georeg
   main.cpp
   cmd_register.cpp
   cmd_demo.cpp
+  cmd_las.cpp
+  cmd_sensors.cpp
 )
 target_link_libraries(georeg PRIVATE georeg::pipeline CLI11::CLI11)
 set_target_properties(georeg PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

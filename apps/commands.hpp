@@ -15,4 +15,10 @@ void add_register_command(CLI::App& app, Command& run);
 /// `georeg demo`: runs the pipeline on real data with a reference and writes a report.
 void add_demo_command(CLI::App& app, Command& run);
 
+/// `georeg las info FILE [--json]`: header, VLRs/EVLRs, counts by return and class, bounds.
+void add_las_command(CLI::App& app, Command& run);
+
+/// `georeg sensors inspect FILE...` and `georeg sensors convert IN --out fixes.csv`.
+void add_sensors_command(CLI::App& app, Command& run);
+
 }  // namespace georeg::apps

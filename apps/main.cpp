@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   georeg::apps::Command run;
   georeg::apps::add_register_command(app, run);
   georeg::apps::add_demo_command(app, run);
+  georeg::apps::add_las_command(app, run);
+  georeg::apps::add_sensors_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -9,6 +9,8 @@ add_library(georeg_io
   file_buffer.cpp
   gnss_fix_csv.cpp
   kitti_bin.cpp
+  las.cpp
+  las_header.cpp
   lzf.cpp
   nmea.cpp
   nmea_field.cpp

@@ -2,6 +2,7 @@
 
 #include "io/error.hpp"
 #include "io/kitti_bin.hpp"
+#include "io/las.hpp"
 #include "io/pcd.hpp"
 #include "io/ply.hpp"
 #include "io/uos_3d.hpp"
@@ -22,9 +23,11 @@ CloudFormat format_from_extension(const std::string& path) {
   if (ext == ".bin") return CloudFormat::KittiBin;
   if (ext == ".3d") return CloudFormat::Uos3d;
   if (ext == ".xyz" || ext == ".txt" || ext == ".csv") return CloudFormat::Xyz;
+  if (ext == ".las") return CloudFormat::Las;
+  if (ext == ".laz") throw InputError(path, "", "LAZ not supported yet; decompress it to .las first (pdal translate, laszip)");
   throw InputError(path, "",
                    "unknown point-cloud file extension " + (ext.empty() ? std::string("(none)") : "'" + ext + "'") +
-                       "; expected .pcd, .ply, .bin (KITTI), .3d (3DTK uos), .xyz, .txt or .csv");
+                       "; expected .pcd, .ply, .bin (KITTI), .3d (3DTK uos), .xyz, .txt, .csv or .las");
 }
 
 PointCloud read_point_cloud(const std::string& path, CloudFormat format) {
@@ -35,6 +38,7 @@ PointCloud read_point_cloud(const std::string& path, CloudFormat format) {
     case CloudFormat::KittiBin: return read_kitti_bin(path);
     case CloudFormat::Uos3d: return read_uos_3d(path);
     case CloudFormat::Xyz: return read_xyz_text(path);
+    case CloudFormat::Las: return read_las(path);
     case CloudFormat::Auto: break;
   }
   throw InputError(path, "", "no reader for this format");
@@ -49,6 +53,7 @@ void write_point_cloud(const std::string& path, const PointCloud& cloud, const W
     case CloudFormat::KittiBin: return write_kitti_bin(path, cloud);
     case CloudFormat::Uos3d: return write_uos_3d(path, cloud);
     case CloudFormat::Xyz: return write_xyz_text(path, cloud);
+    case CloudFormat::Las: return write_las(path, cloud);
     case CloudFormat::Auto: break;
   }
   throw InputError(path, "", "no writer for this format");

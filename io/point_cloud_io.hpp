@@ -14,9 +14,10 @@
 
 namespace georeg::io {
 
-enum class CloudFormat { Auto, Pcd, Ply, KittiBin, Uos3d, Xyz };
+enum class CloudFormat { Auto, Pcd, Ply, KittiBin, Uos3d, Xyz, Las };
 
-/// Format from the file extension (.pcd .ply .bin .3d .xyz .txt .csv); throws InputError if unknown.
+/// Format from the file extension (.pcd .ply .bin .3d .xyz .txt .csv .las); throws InputError if unknown
+/// (.laz: "LAZ not supported yet").
 CloudFormat format_from_extension(const std::string& path);
 
 /// How coordinates are stored by writers that offer a choice (PCD, PLY).

@@ -220,3 +220,93 @@ TEST_F(Cli, HelpAndVersion) {
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.out.find("georeg"), std::string::npos);
 }
+
+TEST_F(Cli, LasInfoJsonSimple) {
+  const CliRun r = run("las info --json " + data_path("pointclouds/las_laz_samples/pdal/simple.las"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["version"], "1.2");
+  EXPECT_EQ(j["point_format"], 3);
+  EXPECT_EQ(j["point_record_length"], 34);
+  EXPECT_EQ(j["point_count"], 1065);
+  for (int a = 0; a < 3; ++a) EXPECT_DOUBLE_EQ(j["scale"][a].get<double>(), 0.01);
+  const double min[3] = {635619.85, 848899.70, 406.59}, max[3] = {638982.55, 853535.43, 586.38};
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR(j["min"][a].get<double>(), min[a], 1e-6);
+    EXPECT_NEAR(j["max"][a].get<double>(), max[a], 1e-6);
+    EXPECT_NEAR(j["points"]["min"][a].get<double>(), min[a], 1e-6);  // "bbox ok"
+    EXPECT_NEAR(j["points"]["max"][a].get<double>(), max[a], 1e-6);
+  }
+  EXPECT_EQ(j["offset"].size(), 3u);
+  EXPECT_TRUE(j["vlrs"].is_array());
+  EXPECT_TRUE(j["vlrs"].empty());
+  EXPECT_EQ(j["generating_software"], "TerraScan");
+  EXPECT_EQ(j["points"]["count"], 1065);
+  std::uint64_t by_return = 0;
+  for (const auto& [k, n] : j["points"]["by_return"].items()) by_return += n.get<std::uint64_t>();
+  EXPECT_EQ(by_return, 1065u);
+}
+
+TEST_F(Cli, LasInfoJsonAutzenVlrs) {
+  const CliRun r = run("las info --json " + data_path("pointclouds/las_laz_samples/pdal/autzen_trim.las"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["version"], "1.2");
+  EXPECT_EQ(j["point_format"], 3);
+  EXPECT_EQ(j["point_count"], 110000);
+  EXPECT_NEAR(j["min"][0].get<double>(), 636001.76, 1e-6);
+  EXPECT_NEAR(j["max"][2].get<double>(), 520.51, 1e-6);
+  ASSERT_EQ(j["vlrs"].size(), 5u);  // GeoTIFF 34735/6/7 and WKT 2112 twice
+  int geotiff = 0, wkt = 0;
+  for (const auto& v : j["vlrs"]) {
+    EXPECT_TRUE(v.contains("user_id") && v.contains("description") && v.contains("length"));
+    const int id = v["record_id"];
+    geotiff += id >= 34735 && id <= 34737;
+    wkt += id == 2112;
+  }
+  EXPECT_EQ(geotiff, 3);
+  EXPECT_EQ(wkt, 2);
+}
+
+TEST_F(Cli, LasInfoBadInput) {
+  CliRun r = run("las info " + data_path("pointclouds/las_laz_samples/pdal/simple.laz"));
+  expect_error(r, {"simple.laz", "LAZ not supported yet"});
+  r = run("las info " + path("missing.las"));
+  expect_error(r, {"missing.las", "cannot open"});
+}
+
+TEST_F(Cli, SensorsConvertWritesFixesCsv) {
+  const std::string log = data_path("nmea/gpsd_test_daemon/ublox-zed-f9p-nmea.log");
+  const CliRun r = run("sensors convert " + log + " --out " + path("fixes.csv"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(path("fixes.csv"));
+  std::string header, first;
+  std::getline(in, header);
+  std::getline(in, first);
+  EXPECT_EQ(header, "t_unix_s,lat_deg,lon_deg,alt_msl_m,alt_hae_m,quality,num_sats,hdop");
+  // First ZED-F9P fix of the log (2019-04-12 00:39:56 UTC, Dunedin): GGA 4552.65403,S 17030.00668,E, 14.2 m MSL.
+  EXPECT_EQ(first.rfind("1555029596,-45.8775671666", 0), 0u) << first;
+  std::size_t lines = 1;
+  while (std::getline(in, first)) ++lines;
+  EXPECT_GT(lines, 20u);
+}
+
+TEST_F(Cli, SensorsInspectReportsRateGapsAndBadRecords) {
+  const CliRun r = run("sensors inspect " + data_path("nmea/gpsd_test_daemon/gp-320fw-2019-04-07-coldboot.log") + " " +
+                       data_path("nmea/gpsd_test_daemon/skytraq-dgps.log"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("32 bad checksum"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("12 NUL bytes"), std::string::npos);
+  EXPECT_NE(r.out.find("96 fixes"), std::string::npos);
+  EXPECT_NE(r.out.find("(1.00 Hz)"), std::string::npos);
+  EXPECT_NE(r.out.find("units: latitude/longitude deg WGS 84"), std::string::npos);
+}
+
+TEST_F(Cli, SensorsBadInput) {
+  expect_error(run("sensors convert " + path("missing.nmea") + " --out " + path("fixes.csv")), {"missing.nmea", "cannot"});
+  expect_error(run("sensors convert " + repo_test_path("cli/all_nan.xyz") + " --out " + path("fixes.csv")),
+               {"all_nan.xyz", "NMEA"});
+  expect_error(run("sensors convert " + data_path("nmea/gpsd_test_daemon/hemi.log") + " --format rinex --out " +
+                   path("fixes.csv")),
+               {"--format", "rinex"});
+}

@@ -3,6 +3,7 @@ georeg_add_test(test_io
     test_pcd.cpp
     test_ply.cpp
     test_kitti_bin.cpp
+    test_las.cpp
     test_uos_3d.cpp
     test_xyz_text.cpp
     test_lzf.cpp

@@ -167,7 +167,9 @@ TEST(Dispatch, FormatFromExtensionIsCaseInsensitive) {
   EXPECT_EQ(format_from_extension("000000.bin"), CloudFormat::KittiBin);
   EXPECT_EQ(format_from_extension("scan000.3d"), CloudFormat::Uos3d);
   for (const char* p : {"x.xyz", "x.TXT", "x.csv"}) EXPECT_EQ(format_from_extension(p), CloudFormat::Xyz) << p;
-  test::expect_input_error([] { format_from_extension("cloud.las"); }, {"cloud.las", "unknown point-cloud file extension '.las'"});
+  EXPECT_EQ(format_from_extension("cloud.LAS"), CloudFormat::Las);
+  test::expect_input_error([] { format_from_extension("cloud.laz"); }, {"cloud.laz", "LAZ not supported yet"});
+  test::expect_input_error([] { format_from_extension("cloud.e57"); }, {"cloud.e57", "unknown point-cloud file extension '.e57'"});
   test::expect_input_error([] { format_from_extension("dir.v2/cloud"); }, {"dir.v2/cloud", "(none)"});
 }
 
