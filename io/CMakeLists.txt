@@ -7,6 +7,7 @@ add_library(georeg_io
   cloud_fields.cpp
   coordinate_precision.cpp
   file_buffer.cpp
+  gins_gnss.cpp
   gnss_fix_csv.cpp
   kitti_bin.cpp
   las.cpp

@@ -1,6 +1,7 @@
 add_library(georeg_pipeline
   registration_report.cpp
   demo.cpp
+  sensor_calibration.cpp
 )
 add_library(georeg::pipeline ALIAS georeg_pipeline)
 target_include_directories(georeg_pipeline PUBLIC ${PROJECT_SOURCE_DIR})

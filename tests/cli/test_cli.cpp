@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -309,4 +310,55 @@ TEST_F(Cli, SensorsBadInput) {
   expect_error(run("sensors convert " + data_path("nmea/gpsd_test_daemon/hemi.log") + " --format rinex --out " +
                    path("fixes.csv")),
                {"--format", "rinex"});
+}
+
+TEST_F(Cli, SensorsCalibrateComma2k19FromTheSensorsAlone) {
+  const std::string d = data_path("trajectory/comma2k19_example1/original/processed_log/");
+  const CliRun r = run("sensors calibrate --gnss " + d + "GNSS/live_gnss_ublox --imu " + d + "IMU/gyro_uncalibrated --odo " +
+                       d + "CAN/speed --out " + path("calib.yaml"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::map<std::string, double> v;
+  std::ifstream in(path("calib.yaml"));
+  for (std::string line; std::getline(in, line);) {
+    const auto colon = line.find(':');
+    if (line.empty() || line[0] == '#' || colon == std::string::npos) continue;
+    v[line.substr(0, colon)] = std::stod(line.substr(colon + 1));
+  }
+  for (const char* key : {"odometer_scale", "gyro_z_offset_rad_per_s", "gnss_speed_latency_s", "gnss_position_latency_s"}) {
+    ASSERT_TRUE(v.count(key)) << key;
+    ASSERT_TRUE(v.count(std::string(key) + "_sigma")) << key;
+    EXPECT_GT(v[std::string(key) + "_sigma"], 0.0) << key;
+  }
+  // The data README: true / CAN distance = 1/0.9914; raw-gyro offset from the reference pose
+  // 0.0677 rad/s (tests/trajectory/test_calibration.cpp derives it); u-blox speed 0.20 +- 0.05 s
+  // late by its time stamps; positions behave as if about 0.07 s late.
+  EXPECT_NEAR(v["odometer_scale"], 1.0 / 0.9914, 0.002 * 1.0087);
+  EXPECT_NEAR(v["gyro_z_offset_rad_per_s"], 0.06775, 0.005);
+  EXPECT_NEAR(v["gnss_speed_latency_s"], 0.20, 0.05);
+  EXPECT_GT(v["gnss_position_latency_s"], 0.03);
+  EXPECT_LT(v["gnss_position_latency_s"], 0.13);
+  EXPECT_LT(v["gnss_position_latency_s"], v["gnss_speed_latency_s"]);
+}
+
+TEST_F(Cli, SensorsCalibrateBadInput) {
+  const std::string d = data_path("trajectory/comma2k19_example1/original/processed_log/");
+  expect_error(run("sensors calibrate --gnss " + path("nope") + " --imu " + d + "IMU/gyro --odo " + d + "CAN/speed --out " +
+                   path("calib.yaml")),
+               {"nope"});
+  expect_error(run("sensors calibrate --gnss " + d + "GNSS/live_gnss_ublox --imu " + d + "IMU/gyro --odo " + d +
+                   "CAN/speed --format csv --out " + path("calib.yaml")),
+               {"--format", "csv"});
+}
+
+TEST_F(Cli, SensorsConvertKfGinsWithGpsWeek) {
+  const std::string file = data_path("trajectory/kf-gins_demo_gnss_only/GNSS-RTK.txt");
+  const CliRun r = run("sensors convert " + file + " --format kfgins --week 2020 --out " + path("kf.csv"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(path("kf.csv"));
+  std::string header, first;
+  std::getline(in, header);
+  std::getline(in, first);
+  // 456250 s of GPS week 2020 = 1538117050 s GPS since 1980 epoch offset; minus 18 leap seconds.
+  EXPECT_EQ(first, "1538117032,30.4447858054,114.4718661162,,21.095,,,");
+  expect_error(run("sensors convert " + file + " --format rinex --out " + path("x.csv")), {"--format", "rinex"});
 }

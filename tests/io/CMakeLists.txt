@@ -11,4 +11,5 @@ georeg_add_test(test_io
     test_bad_input.cpp
     test_nmea.cpp
     test_gnss_fix_csv.cpp
+    test_gins_gnss.cpp
   LIBS georeg::io nlohmann_json::nlohmann_json)

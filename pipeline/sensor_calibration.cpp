@@ -1,0 +1,117 @@
+#include "pipeline/sensor_calibration.hpp"
+
+#include "io/atomic_file.hpp"
+#include "trajectory/baseline_calibration.hpp"
+#include "trajectory/geodesy.hpp"
+#include "trajectory/latency.hpp"
+#include "trajectory/npy.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace georeg::pipeline {
+
+namespace tj = trajectory;
+
+SensorCalibration calibrate_sensors(const GnssStream& gnss, const tj::ScalarSeries& yaw_rate_radps,
+                                    const tj::ScalarSeries& odometer_speed_mps) {
+  const std::size_t n = gnss.t_s.size();
+  if (n < 20) throw std::invalid_argument("gnss: need at least 20 fixes, got " + std::to_string(n));
+  const tj::EnuFrame frame(tj::Geodetic::from_degrees(gnss.lat_deg[0], gnss.lon_deg[0], gnss.h_m[0]));
+  std::vector<Eigen::Vector2d> en(n);
+  std::vector<double> course_rad(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const tj::Enu p = frame.from_geodetic(tj::Geodetic::from_degrees(gnss.lat_deg[i], gnss.lon_deg[i], gnss.h_m[i]));
+    en[i] = p.enu_m.head<2>();
+    course_rad[i] = gnss.course_deg[i] * M_PI / 180.0;
+  }
+  SensorCalibration c;
+  const tj::CalibrationEstimate scale = tj::odometer_scale_from_gnss(gnss.t_s, en, odometer_speed_mps, 100.0, 10.0);
+  c.odometer_scale = scale.value;
+  c.odometer_scale_sigma = scale.sigma_mean;
+  c.odometer_baselines = scale.baselines();
+  const tj::CalibrationEstimate gyro = tj::gyro_z_offset_from_gnss(gnss.t_s, course_rad, yaw_rate_radps, 10.0);
+  c.gyro_z_offset_rad_per_s = gyro.value;
+  c.gyro_z_offset_rad_per_s_sigma = gyro.sigma_mean;
+
+  // Both speeds agree at rest, so no offset is fitted; the scale absorbs the odometer's.
+  tj::LatencyOptions opt;
+  opt.fit_offset = false;
+  tj::ScalarSeries doppler;
+  doppler.name = "gnss_doppler_speed";
+  doppler.time_scale = odometer_speed_mps.time_scale;  // the streams share one clock
+  for (std::size_t i = 0; i < n; ++i) doppler.push_back(gnss.t_s[i], Eigen::Matrix<double, 1, 1>(gnss.speed_mps[i]));
+  const tj::LatencyResult speed = tj::estimate_latency(doppler, odometer_speed_mps, opt);
+  // Central differences over +-k fixes (k = 5: 1 s at 10 Hz) keep the time of the middle fix.
+  constexpr std::size_t k = 5;
+  tj::ScalarSeries from_positions;
+  from_positions.name = "gnss_position_speed";
+  from_positions.time_scale = odometer_speed_mps.time_scale;
+  for (std::size_t i = k; i + k < n; ++i) {
+    const double v = (en[i + k] - en[i - k]).norm() / (gnss.t_s[i + k] - gnss.t_s[i - k]);
+    from_positions.push_back(gnss.t_s[i], Eigen::Matrix<double, 1, 1>(v));
+  }
+  const tj::LatencyResult position = tj::estimate_latency(from_positions, odometer_speed_mps, opt);
+  if (!speed.converged || !position.converged) {
+    throw std::invalid_argument("gnss: latency against the odometer did not converge (" +
+                                (speed.converged ? position.termination : speed.termination) + ")");
+  }
+  c.gnss_speed_latency_s = speed.tau_s;
+  c.gnss_speed_latency_s_sigma = speed.sigma_s;
+  c.gnss_position_latency_s = position.tau_s;
+  c.gnss_position_latency_s_sigma = position.sigma_s;
+  return c;
+}
+
+GnssStream read_comma2k19_gnss(const std::string& dir) {
+  const tj::NpyArray v = tj::read_npy(dir + "/value");
+  const std::vector<double> t = tj::read_npy(dir + "/t").column();
+  if (v.cols() < 6 || v.rows() != t.size()) {
+    throw std::invalid_argument(dir + ": expected a u-blox fix stream (value N x 6: lat, lon, speed, utc_ms, "
+                                "altitude, bearing; t N)");
+  }
+  GnssStream g;
+  g.t_s = t;
+  for (std::size_t i = 0; i < v.rows(); ++i) {
+    g.lat_deg.push_back(v.at(i, 0));
+    g.lon_deg.push_back(v.at(i, 1));
+    g.speed_mps.push_back(v.at(i, 2));
+    g.h_m.push_back(v.at(i, 4));
+    g.course_deg.push_back(v.at(i, 5));
+  }
+  return g;
+}
+
+tj::ScalarSeries read_comma2k19_scalar(const std::string& dir, std::size_t column, const std::string& name) {
+  const tj::NpyArray v = tj::read_npy(dir + "/value");
+  const std::vector<double> t = tj::read_npy(dir + "/t").column();
+  if (column >= v.cols() || v.rows() != t.size()) {
+    throw std::invalid_argument(dir + ": expected a stream with at least " + std::to_string(column + 1) +
+                                " value columns and one time per row");
+  }
+  tj::ScalarSeries s;
+  s.name = name;
+  s.time_scale = tj::TimeScale::DeviceBoot;
+  for (std::size_t i = 0; i < t.size(); ++i) s.push_back(t[i], Eigen::Matrix<double, 1, 1>(v.at(i, column)));
+  return s;
+}
+
+void write_calibration_yaml(const std::string& path, const SensorCalibration& c) {
+  io::AtomicFile file(path);
+  auto& o = file.stream();
+  char buf[96];
+  auto key = [&](const char* name, double value, double sigma) {
+    std::snprintf(buf, sizeof buf, "%s: %.9g\n%s_sigma: %.3g\n", name, value, name, sigma);
+    o << buf;
+  };
+  o << "# georeg sensors calibrate: estimated from the sensors alone; *_sigma = 1-sigma of the estimate\n";
+  key("odometer_scale", c.odometer_scale, c.odometer_scale_sigma);
+  key("gyro_z_offset_rad_per_s", c.gyro_z_offset_rad_per_s, c.gyro_z_offset_rad_per_s_sigma);
+  key("gnss_speed_latency_s", c.gnss_speed_latency_s, c.gnss_speed_latency_s_sigma);
+  key("gnss_position_latency_s", c.gnss_position_latency_s, c.gnss_position_latency_s_sigma);
+  o << "odometer_baselines: " << c.odometer_baselines << "\n";
+  file.commit();
+}
+
+}  // namespace georeg::pipeline

@@ -1,0 +1,46 @@
+#pragma once
+// `georeg sensors calibrate`: odometer scale, gyro z offset and GNSS latencies estimated from the
+// sensors alone (never from a reference), each with its standard deviation.
+//   - odometer_scale: GNSS path / odometer distance over >= 100 m baselines (baseline_calibration);
+//   - gyro_z_offset_rad_per_s: (integrated yaw rate - GNSS course change) / time, 10 s baselines;
+//   - gnss_speed_latency_s: the receiver's Doppler speed against the odometer speed (latency.hpp);
+//   - gnss_position_latency_s: speed from central differences of GNSS positions (symmetric, so it
+//     adds no delay of its own) against the odometer speed.
+// Receivers filter Doppler speed and positions differently, so the two latencies differ (comma2k19:
+// ~0.17 s vs ~0.08 s); a georeferencing filter applies the position latency to positions.
+// Time scale: whatever the three streams share (comma2k19: the logger's boot clock).
+
+#include "trajectory/time_series.hpp"
+
+#include <string>
+#include <vector>
+
+namespace georeg::pipeline {
+
+/// One GNSS stream: positions as geodetic degrees + ellipsoidal height, Doppler speed [m/s] and
+/// course [deg from north], at `t_s`.
+struct GnssStream {
+  std::vector<double> t_s, lat_deg, lon_deg, h_m, speed_mps, course_deg;
+};
+
+struct SensorCalibration {
+  double odometer_scale = 0.0, odometer_scale_sigma = 0.0;
+  double gyro_z_offset_rad_per_s = 0.0, gyro_z_offset_rad_per_s_sigma = 0.0;
+  double gnss_speed_latency_s = 0.0, gnss_speed_latency_s_sigma = 0.0;
+  double gnss_position_latency_s = 0.0, gnss_position_latency_s_sigma = 0.0;
+  std::size_t odometer_baselines = 0, gyro_baselines = 0;
+};
+
+/// Throws std::invalid_argument naming the stream when data are too short or do not overlap.
+SensorCalibration calibrate_sensors(const GnssStream& gnss, const trajectory::ScalarSeries& yaw_rate_radps,
+                                    const trajectory::ScalarSeries& odometer_speed_mps);
+
+/// comma2k19 stream folders (each with `t` and `value` .npy arrays; see the data README):
+/// live_gnss_ublox (lat, lon, speed, utc_ms, altitude, bearing) and a scalar column of any other.
+GnssStream read_comma2k19_gnss(const std::string& dir);
+trajectory::ScalarSeries read_comma2k19_scalar(const std::string& dir, std::size_t column, const std::string& name);
+
+/// calib.yaml: each value with a `_sigma` twin key, units in the key names.
+void write_calibration_yaml(const std::string& path, const SensorCalibration& c);
+
+}  // namespace georeg::pipeline
