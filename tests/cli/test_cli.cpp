@@ -358,7 +358,8 @@ TEST_F(Cli, SensorsConvertKfGinsWithGpsWeek) {
   std::string header, first;
   std::getline(in, header);
   std::getline(in, first);
-  // 456250 s of GPS week 2020 = 1538117050 s GPS since 1980 epoch offset; minus 18 leap seconds.
+  // 456250 s into GPS week 2020 is 2018-09-28 06:44:10 GPS time = 06:43:52 UTC (18 leap seconds).
   EXPECT_EQ(first, "1538117032,30.4447858054,114.4718661162,,21.095,,,");
+  fs::remove(path("kf.csv"));
   expect_error(run("sensors convert " + file + " --format rinex --out " + path("x.csv")), {"--format", "rinex"});
 }
