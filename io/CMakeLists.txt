@@ -22,7 +22,9 @@ add_library(georeg_io
   text_parse.cpp
   uos_3d.cpp
   xyz_text.cpp
+  sensor_csv.cpp
 )
 add_library(georeg::io ALIAS georeg_io)
 target_include_directories(georeg_io PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(georeg_io PUBLIC Eigen3::Eigen)
+find_package(yaml-cpp REQUIRED)
+target_link_libraries(georeg_io PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)

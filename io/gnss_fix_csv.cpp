@@ -3,6 +3,7 @@
 #include "io/atomic_file.hpp"
 #include "io/error.hpp"
 #include "io/file_buffer.hpp"
+#include "io/text_parse.hpp"
 
 #include <array>
 #include <charconv>
@@ -16,27 +17,10 @@ namespace {
 
 constexpr const char* kHeader = "t_unix_s,lat_deg,lon_deg,alt_msl_m,alt_hae_m,quality,num_sats,hdop";
 
-void append_number(std::string& out, double v) {
-  std::array<char, 32> buf;
-  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  out.append(buf.data(), r.ptr);
-}
-
 template <typename T>
 void append_optional(std::string& out, const std::optional<T>& v) {
   out += ',';
   if (v) append_number(out, static_cast<double>(*v));
-}
-
-std::vector<std::string_view> split_commas(std::string_view line) {
-  std::vector<std::string_view> fields;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = line.find(',', start);
-    fields.push_back(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
-    if (comma == std::string_view::npos) return fields;
-    start = comma + 1;
-  }
 }
 
 }  // namespace
@@ -71,7 +55,8 @@ std::vector<GnssFix> read_fixes_csv(const std::string& path) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
-    const auto names = split_commas(line);
+    std::vector<std::string_view> names;
+    split_fields(line, names);
     for (std::size_t c = 0; c < names.size(); ++c) column[std::string(names[c])] = c;
     break;
   }
@@ -86,7 +71,8 @@ std::vector<GnssFix> read_fixes_csv(const std::string& path) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
-    const auto fields = split_commas(line);
+    std::vector<std::string_view> fields;
+    split_fields(line, fields);
     auto number = [&](const char* name, bool required) -> std::optional<double> {
       const auto it = column.find(name);
       if (it == column.end() || it->second >= fields.size() || fields[it->second].empty()) {

@@ -32,6 +32,10 @@ class LineReader {
 /// Splits a line at spaces and tabs (and commas if `commas`), dropping empty tokens; `out` is reused.
 void split_tokens(std::string_view line, std::vector<std::string_view>& out, bool commas = false);
 
+/// Splits a CSV line at commas keeping empty fields in place (their position is the column), each
+/// trimmed of surrounding spaces and tabs; `out` is reused.
+void split_fields(std::string_view line, std::vector<std::string_view>& out);
+
 /// Parses the whole token as a double ("nan", "inf", a leading '+' accepted); false otherwise.
 bool parse_double(std::string_view token, double& value);
 /// Parses the whole token as a non-negative integer; false on junk or overflow.

@@ -8,7 +8,7 @@ set -euo pipefail
 
 PACKAGES=(
   build-essential cmake ccache pkg-config
-  libeigen3-dev libnanoflann-dev libcli11-dev libgtest-dev nlohmann-json3-dev libgeographiclib-dev
+  libeigen3-dev libnanoflann-dev libcli11-dev libgtest-dev nlohmann-json3-dev libgeographiclib-dev libyaml-cpp-dev
 )
 for arg in "$@"; do
   case "$arg" in

@@ -12,4 +12,5 @@ georeg_add_test(test_io
     test_nmea.cpp
     test_gnss_fix_csv.cpp
     test_gins_gnss.cpp
+    test_sensor_csv.cpp
   LIBS georeg::io nlohmann_json::nlohmann_json)

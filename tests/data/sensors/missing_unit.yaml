@@ -1,0 +1,3 @@
+time: {column: t, unit: s}
+accel:
+  x: {column: ax}
