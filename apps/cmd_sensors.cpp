@@ -4,6 +4,7 @@
 #include "io/gins_gnss.hpp"
 #include "io/gnss_fix_csv.hpp"
 #include "io/nmea.hpp"
+#include "io/sensor_csv.hpp"
 #include "pipeline/sensor_calibration.hpp"
 #include "trajectory/time_checks.hpp"
 
@@ -66,8 +67,23 @@ void print_nmea_faults(const io::NmeaCounters& c) {
               c.non_nmea_lines, c.nul_bytes, c.invalid_fixes_dropped);
 }
 
-int inspect(const std::vector<std::string>& files, const std::string& forced) {
+/// A sensor CSV read through its column map: per stream, samples, rate, span, gaps, NaN dropped.
+void inspect_mapped_csv(const std::string& path, const std::string& map) {
+  const io::SensorCsvData data = io::read_sensor_csv(path, io::load_sensor_csv_map(map));
+  std::printf("%s: %zu rows, time scale %s, %zu NaN samples dropped (map %s)\n", path.c_str(), data.rows,
+              data.time_scale.c_str(), data.nan_dropped, map.c_str());
+  for (const io::SensorStream& s : data.streams) {
+    const trajectory::TimeCheckReport r = trajectory::check_times(s.t_s, s.name);
+    std::printf("  %s [%s]: %s\n", s.name.c_str(), s.unit.c_str(), r.brief_report().c_str());
+  }
+}
+
+int inspect(const std::vector<std::string>& files, const std::string& forced, const std::string& map) {
   for (const std::string& path : files) {
+    if (!map.empty()) {
+      inspect_mapped_csv(path, map);
+      continue;
+    }
     const GnssFormat format = gnss_format(path, forced);
     const GnssInput in = read_gnss(path, format);
     static const char* kNames[] = {"NMEA 0183", "fixes CSV", "KF-GINS GNSS", "OB_GINS GNSS"};
@@ -124,17 +140,63 @@ int convert(const std::string& input, const std::string& out, const std::string&
 
 struct CalibrateArgs {
   std::string gnss, imu, odo, out, format = "comma2k19";
+  std::string gnss_map, imu_map, odo_map;  // --format csv: column maps (examples/comma2k19_*.yaml)
+  std::string gyro_stream = "gyro_z", odo_stream = "odo_speed";
   std::size_t gyro_column = 2;  // comma2k19 device frame forward-right-down: the down axis
   std::size_t odo_column = 0;
 };
 
-int calibrate(const CalibrateArgs& a) {
-  if (a.format != "comma2k19") {
-    throw std::invalid_argument("--format: '" + a.format + "' is not supported yet (expected comma2k19 stream folders)");
+/// The stream `name` of a mapped CSV as a scalar series (SI units, as the map converted them).
+trajectory::ScalarSeries csv_stream(const std::string& csv, const std::string& map, const std::string& name) {
+  const io::SensorCsvData data = io::read_sensor_csv(csv, io::load_sensor_csv_map(map));
+  const io::SensorStream* s = data.find(name);
+  if (!s) throw io::InputError(map, "", "maps no stream named '" + name + "' (needed for " + csv + ")");
+  trajectory::ScalarSeries out;
+  out.name = name;
+  out.time_scale = trajectory::TimeScale::DeviceBoot;  // one logger clock for all three inputs
+  for (std::size_t i = 0; i < s->t_s.size(); ++i) out.push_back(s->t_s[i], Eigen::Matrix<double, 1, 1>(s->value[i]));
+  return out;
+}
+
+pipeline::GnssStream csv_gnss(const std::string& csv, const std::string& map) {
+  const io::SensorCsvData data = io::read_sensor_csv(csv, io::load_sensor_csv_map(map));
+  const char* names[] = {"lat", "lon", "height", "speed", "course"};
+  const io::SensorStream* s[5];
+  for (int k = 0; k < 5; ++k) {
+    s[k] = data.find(names[k]);
+    if (!s[k]) throw io::InputError(map, "", std::string("a GNSS map needs the scalar '") + names[k] + "' (lat, lon, height, speed, course)");
+    if (s[k]->t_s.size() != s[0]->t_s.size()) throw io::InputError(csv, "", std::string("column '") + names[k] + "' has NaN rows; fixes must be complete");
   }
-  const pipeline::GnssStream gnss = pipeline::read_comma2k19_gnss(a.gnss);
-  const trajectory::ScalarSeries gyro = pipeline::read_comma2k19_scalar(a.imu, a.gyro_column, "gyro_z");
-  const trajectory::ScalarSeries odo = pipeline::read_comma2k19_scalar(a.odo, a.odo_column, "odometer_speed");
+  constexpr double kDeg = 180.0 / M_PI;  // the map converted degrees to radians; GnssStream holds degrees
+  pipeline::GnssStream g;
+  g.t_s = s[0]->t_s;
+  for (std::size_t i = 0; i < g.t_s.size(); ++i) {
+    g.lat_deg.push_back(s[0]->value[i] * kDeg);
+    g.lon_deg.push_back(s[1]->value[i] * kDeg);
+    g.h_m.push_back(s[2]->value[i]);
+    g.speed_mps.push_back(s[3]->value[i]);
+    g.course_deg.push_back(s[4]->value[i] * kDeg);
+  }
+  return g;
+}
+
+int calibrate(const CalibrateArgs& a) {
+  pipeline::GnssStream gnss;
+  trajectory::ScalarSeries gyro, odo;
+  if (a.format == "comma2k19") {
+    gnss = pipeline::read_comma2k19_gnss(a.gnss);
+    gyro = pipeline::read_comma2k19_scalar(a.imu, a.gyro_column, "gyro_z");
+    odo = pipeline::read_comma2k19_scalar(a.odo, a.odo_column, "odometer_speed");
+  } else if (a.format == "csv") {
+    if (a.gnss_map.empty() || a.imu_map.empty() || a.odo_map.empty()) {
+      throw std::invalid_argument("--format csv needs --gnss-map, --imu-map and --odo-map (see examples/)");
+    }
+    gnss = csv_gnss(a.gnss, a.gnss_map);
+    gyro = csv_stream(a.imu, a.imu_map, a.gyro_stream);
+    odo = csv_stream(a.odo, a.odo_map, a.odo_stream);
+  } else {
+    throw std::invalid_argument("--format: unknown format '" + a.format + "' (expected comma2k19 or csv)");
+  }
   const pipeline::SensorCalibration c = pipeline::calibrate_sensors(gnss, gyro, odo);
   pipeline::write_calibration_yaml(a.out, c);
   std::printf("georeg sensors calibrate: odometer_scale %.5f +- %.5f (%zu baselines), gyro_z_offset %.5f +- %.5f rad/s,\n"
@@ -153,11 +215,13 @@ void add_sensors_command(CLI::App& app, Command& run) {
 
   auto inspect_files = std::make_shared<std::vector<std::string>>();
   auto inspect_format = std::make_shared<std::string>();
+  auto inspect_map = std::make_shared<std::string>();
   CLI::App* ins = cmd->add_subcommand("inspect", "Per file: rate, span, gaps, bad records, units");
   ins->add_option("files", *inspect_files, "Log files")->required();
   ins->add_option("--format", *inspect_format, "nmea | csv | kfgins | obgins (default: by extension, .csv = fixes CSV)");
-  ins->callback([&run, inspect_files, inspect_format]() {
-    run = [inspect_files, inspect_format]() { return inspect(*inspect_files, *inspect_format); };
+  ins->add_option("--map", *inspect_map, "Column map (YAML) of an IMU / odometer CSV: report its streams");
+  ins->callback([&run, inspect_files, inspect_format, inspect_map]() {
+    run = [inspect_files, inspect_format, inspect_map]() { return inspect(*inspect_files, *inspect_format, *inspect_map); };
   });
 
   auto in = std::make_shared<std::string>(), out = std::make_shared<std::string>(), format = std::make_shared<std::string>();
@@ -177,7 +241,12 @@ void add_sensors_command(CLI::App& app, Command& run) {
   calc->add_option("--imu", cal->imu, "Gyro stream (comma2k19: .../IMU/gyro_uncalibrated or IMU/gyro)")->required();
   calc->add_option("--odo", cal->odo, "Odometer speed stream [m/s] (comma2k19: .../CAN/speed)")->required();
   calc->add_option("--out", cal->out, "calib.yaml to write")->required();
-  calc->add_option("--format", cal->format, "Input format")->capture_default_str();
+  calc->add_option("--format", cal->format, "comma2k19 (stream folders) | csv (files + column-map YAML)")->capture_default_str();
+  calc->add_option("--gnss-map", cal->gnss_map, "csv: map with scalars lat, lon, height, speed, course");
+  calc->add_option("--imu-map", cal->imu_map, "csv: IMU column map");
+  calc->add_option("--odo-map", cal->odo_map, "csv: odometer column map");
+  calc->add_option("--gyro-stream", cal->gyro_stream, "csv: yaw-rate stream of the IMU map")->capture_default_str();
+  calc->add_option("--odo-stream", cal->odo_stream, "csv: speed stream of the odometer map")->capture_default_str();
   calc->add_option("--gyro-column", cal->gyro_column, "Column of the yaw-rate axis (positive clockwise from above)")->capture_default_str();
   calc->add_option("--odo-column", cal->odo_column, "Column of the speed")->capture_default_str();
   calc->callback([&run, cal]() { run = [cal]() { return calibrate(*cal); }; });

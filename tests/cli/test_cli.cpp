@@ -363,3 +363,36 @@ TEST_F(Cli, SensorsConvertKfGinsWithGpsWeek) {
   fs::remove(path("kf.csv"));
   expect_error(run("sensors convert " + file + " --format rinex --out " + path("x.csv")), {"--format", "rinex"});
 }
+
+TEST_F(Cli, SensorsCalibrateFromCsvWithColumnMapsAgreesWithTheNpyStreams) {
+  const std::string c = data_path("trajectory/comma2k19_example1/csv/");
+  const std::string ex = std::string(GEOREG_SOURCE_DIR) + "/examples/";
+  const CliRun r = run("sensors calibrate --format csv --gnss " + c + "gnss_ublox_fix.csv --gnss-map " + ex +
+                       "comma2k19_gnss.yaml --imu " + c + "imu.csv --imu-map " + ex +
+                       "comma2k19_imu.yaml --gyro-stream gyro_uncal_down --odo " + c + "can_speed.csv --odo-map " + ex +
+                       "comma2k19_can.yaml --out " + path("calib.yaml"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(path("calib.yaml"));
+  std::map<std::string, double> v;
+  for (std::string line; std::getline(in, line);) {
+    const auto colon = line.find(':');
+    if (!line.empty() && line[0] != '#' && colon != std::string::npos) v[line.substr(0, colon)] = std::stod(line.substr(colon + 1));
+  }
+  EXPECT_NEAR(v["odometer_scale"], 1.0 / 0.9914, 0.002 * 1.0087);
+  EXPECT_NEAR(v["gyro_z_offset_rad_per_s"], 0.06775, 0.005);
+  EXPECT_NEAR(v["gnss_speed_latency_s"], 0.20, 0.05);
+  // The csv/ copies differ from the .npy arrays only in printed digits, and the map converts units.
+  fs::remove(path("calib.yaml"));
+  expect_error(run("sensors calibrate --format csv --gnss " + c + "gnss_ublox_fix.csv --imu " + c + "imu.csv --odo " + c +
+                   "can_speed.csv --out " + path("calib.yaml")),
+               {"--gnss-map"});
+}
+
+TEST_F(Cli, SensorsInspectMappedCsvStreams) {
+  const CliRun r = run("sensors inspect " + data_path("trajectory/comma2k19_example1/csv/can_speed.csv") + " --map " +
+                       std::string(GEOREG_SOURCE_DIR) + "/examples/comma2k19_can.yaml");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("4974 rows"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("odo_speed [m/s]"), std::string::npos);
+  EXPECT_NE(r.out.find("0 backward steps"), std::string::npos);
+}
