@@ -43,7 +43,7 @@ foreach(src IN LISTS _io_sources)
 endforeach()
 add_library(georeg_io_fuzz STATIC ${_io_fuzz_sources})
 target_include_directories(georeg_io_fuzz PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(georeg_io_fuzz PUBLIC Eigen3::Eigen)
+target_link_libraries(georeg_io_fuzz PUBLIC Eigen3::Eigen yaml-cpp)
 target_compile_options(georeg_io_fuzz PRIVATE -fsanitize=fuzzer-no-link ${_fuzz_flags})
 
 # Seed corpora (make_seed_corpus.sh): tests/data/io (bad input) + tests/fuzz/corpus (tiny valid files).
@@ -84,3 +84,4 @@ georeg_add_fuzzer(fuzz_point_cloud_readers fuzz_point_cloud_readers.cpp all)
 georeg_add_fuzzer(fuzz_pcd fuzz_pcd.cpp pcd)
 georeg_add_fuzzer(fuzz_ply fuzz_ply.cpp ply)
 georeg_add_fuzzer(fuzz_nmea fuzz_nmea.cpp ${CMAKE_CURRENT_SOURCE_DIR}/corpus_nmea)
+georeg_add_fuzzer(fuzz_las fuzz_las.cpp ${CMAKE_CURRENT_SOURCE_DIR}/corpus_las)
