@@ -151,11 +151,8 @@ trajectory::ScalarSeries csv_stream(const std::string& csv, const std::string& m
   const io::SensorCsvData data = io::read_sensor_csv(csv, io::load_sensor_csv_map(map));
   const io::SensorStream* s = data.find(name);
   if (!s) throw io::InputError(map, "", "maps no stream named '" + name + "' (needed for " + csv + ")");
-  trajectory::ScalarSeries out;
-  out.name = name;
-  out.time_scale = trajectory::TimeScale::DeviceBoot;  // one logger clock for all three inputs
-  for (std::size_t i = 0; i < s->t_s.size(); ++i) out.push_back(s->t_s[i], Eigen::Matrix<double, 1, 1>(s->value[i]));
-  return out;
+  // One logger clock for all three inputs.
+  return trajectory::make_scalar_series(name, trajectory::TimeScale::DeviceBoot, s->t_s, s->value);
 }
 
 pipeline::GnssStream csv_gnss(const std::string& csv, const std::string& map) {

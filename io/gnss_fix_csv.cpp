@@ -9,7 +9,6 @@
 #include <charconv>
 #include <cmath>
 #include <map>
-#include <sstream>
 
 namespace georeg::io {
 
@@ -47,13 +46,12 @@ void write_fixes_csv(const std::string& path, const std::vector<GnssFix>& fixes)
 
 std::vector<GnssFix> read_fixes_csv(const std::string& path) {
   const std::string bytes = read_file_bytes(path, "a GNSS fixes CSV (header t_unix_s,lat_deg,lon_deg,...)");
-  std::istringstream in(bytes);
-  std::string line;
+  LineReader lines(bytes);
+  std::string_view line;
   std::size_t line_no = 0;
   std::map<std::string, std::size_t> column;
-  while (std::getline(in, line)) {  // header: first non-empty, non-comment line
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+  while (lines.next(line)) {  // header: first non-empty, non-comment line
+    line_no = lines.line_number();
     if (line.empty() || line[0] == '#') continue;
     std::vector<std::string_view> names;
     split_fields(line, names);
@@ -67,9 +65,8 @@ std::vector<GnssFix> read_fixes_csv(const std::string& path) {
     }
   }
   std::vector<GnssFix> fixes;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+  while (lines.next(line)) {
+    line_no = lines.line_number();
     if (line.empty() || line[0] == '#') continue;
     std::vector<std::string_view> fields;
     split_fields(line, fields);

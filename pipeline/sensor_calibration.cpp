@@ -38,10 +38,9 @@ SensorCalibration calibrate_sensors(const GnssStream& gnss, const tj::ScalarSeri
   // Both speeds agree at rest, so no offset is fitted; the scale absorbs the odometer's.
   tj::LatencyOptions opt;
   opt.fit_offset = false;
-  tj::ScalarSeries doppler;
-  doppler.name = "gnss_doppler_speed";
-  doppler.time_scale = odometer_speed_mps.time_scale;  // the streams share one clock
-  for (std::size_t i = 0; i < n; ++i) doppler.push_back(gnss.t_s[i], Eigen::Matrix<double, 1, 1>(gnss.speed_mps[i]));
+  // The streams share one clock, so the GNSS series take the odometer's time scale.
+  const tj::ScalarSeries doppler =
+      tj::make_scalar_series("gnss_doppler_speed", odometer_speed_mps.time_scale, gnss.t_s, gnss.speed_mps);
   const tj::LatencyResult speed = tj::estimate_latency(doppler, odometer_speed_mps, opt);
   // Central differences over +-k fixes (k = 5: 1 s at 10 Hz) keep the time of the middle fix.
   constexpr std::size_t k = 5;
@@ -90,11 +89,7 @@ tj::ScalarSeries read_comma2k19_scalar(const std::string& dir, std::size_t colum
     throw std::invalid_argument(dir + ": expected a stream with at least " + std::to_string(column + 1) +
                                 " value columns and one time per row");
   }
-  tj::ScalarSeries s;
-  s.name = name;
-  s.time_scale = tj::TimeScale::DeviceBoot;
-  for (std::size_t i = 0; i < t.size(); ++i) s.push_back(t[i], Eigen::Matrix<double, 1, 1>(v.at(i, column)));
-  return s;
+  return tj::make_scalar_series(name, tj::TimeScale::DeviceBoot, t, v.column(column));
 }
 
 void write_calibration_yaml(const std::string& path, const SensorCalibration& c) {

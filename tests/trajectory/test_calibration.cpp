@@ -16,10 +16,7 @@ using namespace georeg::trajectory;
 namespace {
 
 TimeSeries<1> scalar_series(const std::string& name, const std::vector<double>& t, const std::vector<double>& v) {
-  TimeSeries<1> s;
-  s.name = name;
-  for (std::size_t i = 0; i < t.size(); ++i) s.push_back(t[i], Eigen::Matrix<double, 1, 1>(v[i]));
-  return s;
+  return make_scalar_series(name, TimeScale::Relative, t, v);
 }
 
 const std::string kComma = "trajectory/comma2k19_example1/original/";
