@@ -8,6 +8,25 @@
 
 namespace georeg::registration {
 
+Eigen::Matrix3d neighbourhood_covariance(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& centre,
+                                         const std::uint32_t* indices, std::size_t count) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d sum_sq = Eigen::Matrix3d::Zero();
+  for (std::size_t j = 0; j < count; ++j) {
+    const Eigen::Vector3d d = points[indices[j]] - centre;
+    sum += d;
+    sum_sq.noalias() += d * d.transpose();
+  }
+  const Eigen::Vector3d mean = sum / static_cast<double>(count);
+  return sum_sq / static_cast<double>(count) - mean * mean.transpose();
+}
+
+Eigen::Vector3d plane_normal(const Eigen::Matrix3d& cov) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+  eig.computeDirect(cov);
+  return eig.eigenvectors().col(0);  // eigenvalues ascending
+}
+
 std::vector<Eigen::Matrix3d> estimate_covariances(const std::vector<Eigen::Vector3d>& points,
                                                   const KdTree& tree,
                                                   const CovarianceOptions& options) {
@@ -45,16 +64,7 @@ std::vector<Eigen::Matrix3d> estimate_covariances(const std::vector<Eigen::Vecto
         covs[i] = Eigen::Matrix3d::Identity();
         continue;
       }
-      // Centred sums about the query point keep precision at UTM-scale coordinates.
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      Eigen::Matrix3d sum_sq = Eigen::Matrix3d::Zero();
-      for (std::size_t j = 0; j < found; ++j) {
-        const Eigen::Vector3d d = points[idx[j]] - points[i];
-        sum += d;
-        sum_sq.noalias() += d * d.transpose();
-      }
-      const Eigen::Vector3d mean = sum / static_cast<double>(found);
-      const Eigen::Matrix3d cov = sum_sq / static_cast<double>(found) - mean * mean.transpose();
+      const Eigen::Matrix3d cov = neighbourhood_covariance(points, points[i], idx.data(), found);
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
       eig.computeDirect(cov);
       const Eigen::Matrix3d& U = eig.eigenvectors();  // eigenvalues ascending
@@ -71,9 +81,7 @@ std::vector<Eigen::Vector3d> normals_from_covariances(const std::vector<Eigen::V
   std::vector<Eigen::Vector3d> normals(covs.size());
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (std::size_t i = 0; i < covs.size(); ++i) {
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-    eig.computeDirect(covs[i]);
-    Eigen::Vector3d nrm = eig.eigenvectors().col(0);
+    Eigen::Vector3d nrm = plane_normal(covs[i]);
     if (nrm.dot(viewpoint - points[i]) < 0.0) nrm = -nrm;
     normals[i] = nrm;
   }

@@ -25,6 +25,15 @@ std::vector<Eigen::Matrix3d> estimate_covariances(const std::vector<Eigen::Vecto
                                                   const KdTree& tree,
                                                   const CovarianceOptions& options = {});
 
+/// Covariance (divided by the count) of points[indices[0..count)] about their mean. The sums are
+/// taken relative to `centre` (the query point), which keeps precision at UTM-scale coordinates.
+Eigen::Matrix3d neighbourhood_covariance(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& centre,
+                                         const std::uint32_t* indices, std::size_t count);
+
+/// Unit normal of a (regularised or raw) covariance: the eigenvector of its smallest eigenvalue,
+/// sign arbitrary.
+Eigen::Vector3d plane_normal(const Eigen::Matrix3d& cov);
+
 /// Unit normals from (regularised or raw) covariances: the eigenvector of the smallest eigenvalue,
 /// flipped to face `viewpoint`.
 std::vector<Eigen::Vector3d> normals_from_covariances(const std::vector<Eigen::Vector3d>& points,

@@ -1,5 +1,6 @@
 #include "registration/stability.hpp"
 
+#include "registration/covariance.hpp"
 #include "registration/lie.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -14,17 +15,7 @@ Eigen::Vector3d local_normal(const KdTree& tree, std::uint32_t j, int k, std::ve
   const auto& pts = tree.points();
   const std::size_t found = tree.knn(pts[j], static_cast<std::size_t>(k), idx.data(), d2.data());
   if (found < 3) return Eigen::Vector3d::Zero();
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (std::size_t m = 0; m < found; ++m) mean += pts[idx[m]] - pts[j];
-  mean /= static_cast<double>(found);
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (std::size_t m = 0; m < found; ++m) {
-    const Eigen::Vector3d d = pts[idx[m]] - pts[j] - mean;
-    cov.noalias() += d * d.transpose();
-  }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-  eig.computeDirect(cov);
-  return eig.eigenvectors().col(0);
+  return plane_normal(neighbourhood_covariance(pts, pts[j], idx.data(), found));
 }
 }  // namespace
 
@@ -83,9 +74,7 @@ QualityFigures evaluate_alignment(const std::vector<Eigen::Vector3d>& source, co
     if (target_covs.empty()) {
       nrm = local_normal(target, j, num_neighbors, idx, d2);
     } else {
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-      eig.computeDirect(target_covs[j]);
-      nrm = eig.eigenvectors().col(0);
+      nrm = plane_normal(target_covs[j]);
     }
     Vector6d g;
     g.head<3>() = (target.points()[j] - centroid).cross(nrm) / L;
