@@ -9,58 +9,6 @@
 
 namespace georeg::registration {
 
-io::PointCloud voxel_downsample(const io::PointCloud& cloud, double voxel) {
-  if (!(voxel > 0.0) || !std::isfinite(voxel)) {
-    throw std::invalid_argument("voxel_downsample: voxel size must be positive and finite, got " +
-                                std::to_string(voxel));
-  }
-  const double inv = 1.0 / voxel;
-  const bool with_intensity = cloud.has_intensity();
-  const bool with_time = cloud.has_time();
-
-  // Scanner data typically has several points per voxel; the table grows (rarely) if not. The
-  // accumulators are reserved once for the worst case so they never reallocate.
-  VoxelHash hash(cloud.size() / 8 + 16);
-  std::vector<Eigen::Vector3d> sum;
-  std::vector<double> intensity_sum, time_sum;
-  std::vector<std::uint32_t> count;
-  sum.reserve(cloud.size());
-  count.reserve(cloud.size());
-  if (with_intensity) intensity_sum.reserve(cloud.size());
-  if (with_time) time_sum.reserve(cloud.size());
-
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const Eigen::Vector3d& p = cloud.points[i];
-    if (!p.allFinite()) continue;
-    bool inserted = false;
-    const std::uint32_t v = hash.insert(voxel_key(p, inv), inserted);
-    if (inserted) {
-      sum.push_back(Eigen::Vector3d::Zero());
-      count.push_back(0);
-      if (with_intensity) intensity_sum.push_back(0.0);
-      if (with_time) time_sum.push_back(0.0);
-    }
-    sum[v] += p;
-    ++count[v];
-    if (with_intensity) intensity_sum[v] += cloud.intensity[i];
-    if (with_time) time_sum[v] += cloud.time[i];
-  }
-
-  io::PointCloud out;
-  out.points.resize(sum.size());
-  for (std::size_t v = 0; v < sum.size(); ++v) out.points[v] = sum[v] / count[v];
-  if (with_intensity) {
-    out.intensity.resize(sum.size());
-    for (std::size_t v = 0; v < sum.size(); ++v)
-      out.intensity[v] = static_cast<float>(intensity_sum[v] / count[v]);
-  }
-  if (with_time) {
-    out.time.resize(sum.size());
-    for (std::size_t v = 0; v < sum.size(); ++v) out.time[v] = time_sum[v] / count[v];
-  }
-  return out;
-}
-
 namespace {
 
 /// floor(k / 2) for negative k too (right shift of a negative int is implementation-defined in C++17).
@@ -79,8 +27,9 @@ struct VoxelSums {
 };
 
 /// Adds (key, sum, count) into `out`, merging equal keys; `hash` maps keys to out's entries.
-void add_to_voxel(VoxelSums& out, VoxelHash& hash, const VoxelKey& key, const Eigen::Vector3d& sum,
-                  std::uint32_t count) {
+/// Returns the voxel's index in `out`.
+std::uint32_t add_to_voxel(VoxelSums& out, VoxelHash& hash, const VoxelKey& key, const Eigen::Vector3d& sum,
+                           std::uint32_t count) {
   bool inserted = false;
   const std::uint32_t v = hash.insert(key, inserted);
   if (inserted) {
@@ -91,9 +40,52 @@ void add_to_voxel(VoxelSums& out, VoxelHash& hash, const VoxelKey& key, const Ei
     out.sums[v] += sum;
     out.counts[v] += count;
   }
+  return v;
 }
 
 }  // namespace
+
+io::PointCloud voxel_downsample(const io::PointCloud& cloud, double voxel) {
+  if (!(voxel > 0.0) || !std::isfinite(voxel)) {
+    throw std::invalid_argument("voxel_downsample: voxel size must be positive and finite, got " +
+                                std::to_string(voxel));
+  }
+  const double inv = 1.0 / voxel;
+  const bool with_intensity = cloud.has_intensity();
+  const bool with_time = cloud.has_time();
+
+  // Scanner data typically has several points per voxel; the table grows (rarely) if not. The
+  // accumulators are reserved once for the worst case so they never reallocate.
+  VoxelHash hash(cloud.size() / 8 + 16);
+  VoxelSums sums;
+  std::vector<double> intensity_sum, time_sum;
+  sums.keys.reserve(cloud.size());
+  sums.sums.reserve(cloud.size());
+  sums.counts.reserve(cloud.size());
+  if (with_intensity) intensity_sum.reserve(cloud.size());
+  if (with_time) time_sum.reserve(cloud.size());
+
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const Eigen::Vector3d& p = cloud.points[i];
+    if (!p.allFinite()) continue;
+    const std::uint32_t v = add_to_voxel(sums, hash, voxel_key(p, inv), p, 1);
+    if (with_intensity) {
+      if (v == intensity_sum.size()) intensity_sum.push_back(0.0);
+      intensity_sum[v] += cloud.intensity[i];
+    }
+    if (with_time) {
+      if (v == time_sum.size()) time_sum.push_back(0.0);
+      time_sum[v] += cloud.time[i];
+    }
+  }
+
+  io::PointCloud out;
+  out.points = sums.centroids();
+  for (std::size_t v = 0; v < intensity_sum.size(); ++v)
+    out.intensity.push_back(static_cast<float>(intensity_sum[v] / sums.counts[v]));
+  for (std::size_t v = 0; v < time_sum.size(); ++v) out.time.push_back(time_sum[v] / sums.counts[v]);
+  return out;
+}
 
 std::vector<std::vector<Eigen::Vector3d>> voxel_pyramid(const std::vector<Eigen::Vector3d>& points,
                                                         double voxel, int levels, const Eigen::Vector3d& origin) {
