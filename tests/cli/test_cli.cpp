@@ -85,6 +85,18 @@ Eigen::Isometry3d matrix_from_json(const nlohmann::json& j) {
   return Eigen::Isometry3d(M);
 }
 
+/// The `key: number` lines of a calib.yaml written by `georeg sensors calibrate`.
+std::map<std::string, double> read_calibration(const std::string& file) {
+  std::map<std::string, double> v;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) {
+    const auto colon = line.find(':');
+    if (line.empty() || line[0] == '#' || colon == std::string::npos) continue;
+    v[line.substr(0, colon)] = std::stod(line.substr(colon + 1));
+  }
+  return v;
+}
+
 double rotation_error_deg(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   return Eigen::AngleAxisd((b.inverse() * a).linear()).angle() * 180.0 / M_PI;
 }
@@ -317,13 +329,7 @@ TEST_F(Cli, SensorsCalibrateComma2k19FromTheSensorsAlone) {
   const CliRun r = run("sensors calibrate --gnss " + d + "GNSS/live_gnss_ublox --imu " + d + "IMU/gyro_uncalibrated --odo " +
                        d + "CAN/speed --out " + path("calib.yaml"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  std::map<std::string, double> v;
-  std::ifstream in(path("calib.yaml"));
-  for (std::string line; std::getline(in, line);) {
-    const auto colon = line.find(':');
-    if (line.empty() || line[0] == '#' || colon == std::string::npos) continue;
-    v[line.substr(0, colon)] = std::stod(line.substr(colon + 1));
-  }
+  std::map<std::string, double> v = read_calibration(path("calib.yaml"));
   for (const char* key : {"odometer_scale", "gyro_z_offset_rad_per_s", "gnss_speed_latency_s", "gnss_position_latency_s"}) {
     ASSERT_TRUE(v.count(key)) << key;
     ASSERT_TRUE(v.count(std::string(key) + "_sigma")) << key;
@@ -372,12 +378,7 @@ TEST_F(Cli, SensorsCalibrateFromCsvWithColumnMapsAgreesWithTheNpyStreams) {
                        "comma2k19_imu.yaml --gyro-stream gyro_uncal_down --odo " + c + "can_speed.csv --odo-map " + ex +
                        "comma2k19_can.yaml --out " + path("calib.yaml"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  std::ifstream in(path("calib.yaml"));
-  std::map<std::string, double> v;
-  for (std::string line; std::getline(in, line);) {
-    const auto colon = line.find(':');
-    if (!line.empty() && line[0] != '#' && colon != std::string::npos) v[line.substr(0, colon)] = std::stod(line.substr(colon + 1));
-  }
+  std::map<std::string, double> v = read_calibration(path("calib.yaml"));
   EXPECT_NEAR(v["odometer_scale"], 1.0 / 0.9914, 0.002 * 1.0087);
   EXPECT_NEAR(v["gyro_z_offset_rad_per_s"], 0.06775, 0.005);
   EXPECT_NEAR(v["gnss_speed_latency_s"], 0.20, 0.05);
