@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -31,7 +32,7 @@ GnssFormat gnss_format(const std::string& path, const std::string& forced) {
   if (!forced.empty()) {
     throw std::invalid_argument("--format: unknown format '" + forced + "' (expected nmea, csv, kfgins or obgins)");
   }
-  std::string ext = path.substr(std::min(path.size(), path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.')));
+  std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext == ".csv" ? GnssFormat::FixesCsv : GnssFormat::Nmea;
 }
