@@ -3,6 +3,8 @@
 // 2017, eq. 7.14 and 7.85 with the Rodrigues form). Tangent 6-vectors are ordered
 // [rotation (rad), translation (m)] throughout georeg.
 
+#include "io/so3.hpp"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -13,29 +15,8 @@ namespace georeg::registration {
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
-inline Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return m;
-}
-
-/// exp: so(3) -> SO(3) as a quaternion (exact for all angles, Taylor-safe near zero).
-inline Eigen::Quaterniond so3_exp(const Eigen::Vector3d& omega) {
-  const double theta_sq = omega.squaredNorm();
-  double imag_factor, real_factor;
-  if (theta_sq < 1e-10) {
-    imag_factor = 0.5 - theta_sq / 48.0;
-    real_factor = 1.0 - theta_sq / 8.0;
-  } else {
-    const double theta = std::sqrt(theta_sq);
-    imag_factor = std::sin(0.5 * theta) / theta;
-    real_factor = std::cos(0.5 * theta);
-  }
-  Eigen::Quaterniond q(real_factor, imag_factor * omega.x(), imag_factor * omega.y(),
-                       imag_factor * omega.z());
-  q.normalize();
-  return q;
-}
+using io::skew;
+using io::so3_exp;
 
 /// exp: se(3) -> SE(3), xi = [omega, rho] (rotation first).
 inline Eigen::Isometry3d se3_exp(const Vector6d& xi) {

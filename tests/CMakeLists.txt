@@ -16,7 +16,8 @@ function(georeg_add_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     GEOREG_DATA_DEFAULT="${GEOREG_DATA_DIR}"
-    GEOREG_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+    GEOREG_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data"
+    GEOREG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "GEOREG_DATA=${GEOREG_DATA_DIR}")
 endfunction()
 

@@ -18,11 +18,17 @@ endif()
 add_library(georeg_trajectory
   baseline_calibration.cpp
   distributions.cpp
+  earth_model.cpp
   geodesy.cpp
   interval_statistics.cpp
   interpolation.cpp
+  ins_filter.cpp
+  ins_smoother.cpp
+  ins_state.cpp
+  kalman_update.cpp
   latency.cpp
   npy.cpp
+  strapdown.cpp
   time_checks.cpp
   time_series.cpp
 )

@@ -20,4 +20,14 @@ double student_t_cdf(double t, double dof);
 /// t such that student_t_cdf(t, dof) = p, for 0 < p < 1 and dof > 0.
 double student_t_quantile(double p, double dof);
 
+/// CDF of chi^2 with `dof` > 0 degrees of freedom (regularised lower incomplete gamma P(dof/2, x/2)).
+double chi_square_cdf(double x, double dof);
+
+/// x such that chi_square_cdf(x, dof) = p, for 0 < p < 1 and dof > 0.
+double chi_square_quantile(double p, double dof);
+
+/// Non-centrality lambda0 of a chi^2(dof) test at significance alpha that is detected with
+/// probability `power` (Baarda's B-method: 1-D gives lambda0 = 17.07 for alpha 0.001, power 0.80).
+double noncentrality_for_power(double alpha, double power, double dof);
+
 }  // namespace georeg::trajectory

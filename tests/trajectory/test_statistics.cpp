@@ -124,3 +124,49 @@ TEST(IntervalStatistics, ExactValuesWeightsGapsAndBadInput) {
   EXPECT_EQ(row.rfind("0,1,3,3,3.75,2,1,6,", 0), 0u) << row;
   std::filesystem::remove(path);
 }
+
+TEST(Distributions, ChiSquareMatchesClosedFormsAndTables) {
+  // dof 2: F(x) = 1 - exp(-x/2) exactly; dof 1: F(x) = erf(sqrt(x/2)).
+  for (double x : {0.01, 0.5, 2.0, 7.3, 40.0}) {
+    EXPECT_NEAR(chi_square_cdf(x, 2.0), -std::expm1(-0.5 * x), 1e-14);
+    EXPECT_NEAR(chi_square_cdf(x, 1.0), std::erf(std::sqrt(0.5 * x)), 1e-14);
+  }
+  EXPECT_EQ(chi_square_cdf(0.0, 3.0), 0.0);
+  EXPECT_EQ(chi_square_cdf(-1.0, 3.0), 0.0);
+  // Table values (any chi^2 table, 3 decimals; the 1-D ones are z^2 to full precision).
+  EXPECT_NEAR(chi_square_quantile(0.95, 1.0), 3.841458820694124, 1e-11);
+  EXPECT_NEAR(chi_square_quantile(0.95, 2.0), 5.991464547107979, 1e-11);
+  EXPECT_NEAR(chi_square_quantile(0.95, 3.0), 7.814727903251178, 1e-10);
+  EXPECT_NEAR(chi_square_quantile(0.95, 10.0), 18.307038053275146, 1e-10);
+  EXPECT_NEAR(chi_square_quantile(0.99, 2.0), 9.210340371976184, 1e-11);
+  EXPECT_NEAR(chi_square_quantile(0.025, 100.0), 74.22192747492, 1e-6);
+  EXPECT_NEAR(chi_square_quantile(0.975, 100.0), 129.56119718583, 1e-6);
+  for (double p : {1e-6, 0.01, 0.3, 0.5, 0.9, 0.999999}) {
+    for (double dof : {0.5, 1.0, 4.0, 17.5, 1000.0}) {
+      EXPECT_NEAR(chi_square_cdf(chi_square_quantile(p, dof), dof), p, 1e-12 * std::max(1.0, 1e3 * p))
+          << "p " << p << " dof " << dof;
+    }
+  }
+  EXPECT_THROW(chi_square_quantile(1.0, 2.0), std::invalid_argument);
+  EXPECT_THROW(chi_square_cdf(1.0, 0.0), std::invalid_argument);
+}
+
+TEST(Distributions, NoncentralityForPowerIsBaardasLambda0) {
+  const double lambda1 = noncentrality_for_power(0.001, 0.80, 1.0);
+  RecordProperty("lambda0_alpha0.001_power0.80", std::to_string(lambda1));
+  EXPECT_NEAR(lambda1, 17.07, 0.005);  // Baarda (1968)
+  // 1-D closed form (z_{1-alpha/2} + z_power)^2; the far tail it neglects is Phi(-7.4) ~ 1e-13.
+  const double z = normal_quantile(1.0 - 0.0005) + normal_quantile(0.80);
+  EXPECT_NEAR(lambda1, z * z, 1e-6);
+  const double z05 = normal_quantile(0.975) + normal_quantile(0.80);
+  EXPECT_NEAR(noncentrality_for_power(0.05, 0.80, 1.0), z05 * z05, 1e-3);  // 7.85
+  // dof 2: the power P(chi'^2(2, lambda) > chi^2(2, 0.999)) = 0.800000012 at lambda 19.662386, checked
+  // here by Simpson integration of the Rice density (independent of the Poisson mixture used).
+  const double lambda2 = noncentrality_for_power(0.001, 0.80, 2.0);
+  const double lambda3 = noncentrality_for_power(0.001, 0.80, 3.0);
+  EXPECT_NEAR(lambda2, 19.662386, 1e-4);
+  EXPECT_GT(lambda2, lambda1);
+  EXPECT_GT(lambda3, lambda2);
+  RecordProperty("lambda0_dof2_dof3", std::to_string(lambda2) + " " + std::to_string(lambda3));
+  EXPECT_THROW(noncentrality_for_power(0.0, 0.8, 1.0), std::invalid_argument);
+}
