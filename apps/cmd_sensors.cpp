@@ -6,6 +6,7 @@
 #include "io/nmea.hpp"
 #include "io/sensor_csv.hpp"
 #include "pipeline/sensor_calibration.hpp"
+#include "pipeline/sensor_streams.hpp"
 #include "trajectory/time_checks.hpp"
 
 #include <algorithm>
@@ -148,36 +149,6 @@ struct CalibrateArgs {
 };
 
 /// The stream `name` of a mapped CSV as a scalar series (SI units, as the map converted them).
-trajectory::ScalarSeries csv_stream(const std::string& csv, const std::string& map, const std::string& name) {
-  const io::SensorCsvData data = io::read_sensor_csv(csv, io::load_sensor_csv_map(map));
-  const io::SensorStream* s = data.find(name);
-  if (!s) throw io::InputError(map, "", "maps no stream named '" + name + "' (needed for " + csv + ")");
-  // One logger clock for all three inputs.
-  return trajectory::make_scalar_series(name, trajectory::TimeScale::DeviceBoot, s->t_s, s->value);
-}
-
-pipeline::GnssStream csv_gnss(const std::string& csv, const std::string& map) {
-  const io::SensorCsvData data = io::read_sensor_csv(csv, io::load_sensor_csv_map(map));
-  const char* names[] = {"lat", "lon", "height", "speed", "course"};
-  const io::SensorStream* s[5];
-  for (int k = 0; k < 5; ++k) {
-    s[k] = data.find(names[k]);
-    if (!s[k]) throw io::InputError(map, "", std::string("a GNSS map needs the scalar '") + names[k] + "' (lat, lon, height, speed, course)");
-    if (s[k]->t_s.size() != s[0]->t_s.size()) throw io::InputError(csv, "", std::string("column '") + names[k] + "' has NaN rows; fixes must be complete");
-  }
-  constexpr double kDeg = 180.0 / M_PI;  // the map converted degrees to radians; GnssStream holds degrees
-  pipeline::GnssStream g;
-  g.t_s = s[0]->t_s;
-  for (std::size_t i = 0; i < g.t_s.size(); ++i) {
-    g.lat_deg.push_back(s[0]->value[i] * kDeg);
-    g.lon_deg.push_back(s[1]->value[i] * kDeg);
-    g.h_m.push_back(s[2]->value[i]);
-    g.speed_mps.push_back(s[3]->value[i]);
-    g.course_deg.push_back(s[4]->value[i] * kDeg);
-  }
-  return g;
-}
-
 int calibrate(const CalibrateArgs& a) {
   pipeline::GnssStream gnss;
   trajectory::ScalarSeries gyro, odo;
@@ -189,9 +160,9 @@ int calibrate(const CalibrateArgs& a) {
     if (a.gnss_map.empty() || a.imu_map.empty() || a.odo_map.empty()) {
       throw std::invalid_argument("--format csv needs --gnss-map, --imu-map and --odo-map (see examples/)");
     }
-    gnss = csv_gnss(a.gnss, a.gnss_map);
-    gyro = csv_stream(a.imu, a.imu_map, a.gyro_stream);
-    odo = csv_stream(a.odo, a.odo_map, a.odo_stream);
+    gnss = pipeline::read_gnss_stream(a.gnss, a.gnss_map, true);
+    gyro = pipeline::read_scalar_stream(a.imu, a.imu_map, a.gyro_stream);
+    odo = pipeline::read_scalar_stream(a.odo, a.odo_map, a.odo_stream);
   } else {
     throw std::invalid_argument("--format: unknown format '" + a.format + "' (expected comma2k19 or csv)");
   }

@@ -21,4 +21,12 @@ void add_las_command(CLI::App& app, Command& run);
 /// `georeg sensors inspect FILE...` and `georeg sensors convert IN --out fixes.csv`.
 void add_sensors_command(CLI::App& app, Command& run);
 
+/// `georeg trajectory --config traj.yaml --out traj.csv [--smooth]`: the INS filter on the YAML's
+/// streams; its subcommand `evaluate` is added by add_trajectory_evaluate_command.
+void add_trajectory_command(CLI::App& app, Command& run);
+
+/// `georeg trajectory evaluate --est E --ref R --out metrics.json`: ATE / RPE against a reference,
+/// registered under the `trajectory` subcommand (apps/cmd_trajectory_evaluate.cpp).
+void add_trajectory_evaluate_command(CLI::App& trajectory_subcommand, Command& run);
+
 }  // namespace georeg::apps

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   georeg::apps::add_demo_command(app, run);
   georeg::apps::add_las_command(app, run);
   georeg::apps::add_sensors_command(app, run);
+  georeg::apps::add_trajectory_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

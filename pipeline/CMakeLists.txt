@@ -2,7 +2,9 @@ add_library(georeg_pipeline
   registration_report.cpp
   demo.cpp
   sensor_calibration.cpp
+  sensor_streams.cpp
+  trajectory_config.cpp
 )
 add_library(georeg::pipeline ALIAS georeg_pipeline)
 target_include_directories(georeg_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(georeg_pipeline PUBLIC georeg::io georeg::registration georeg::trajectory nlohmann_json::nlohmann_json)
+target_link_libraries(georeg_pipeline PUBLIC georeg::io georeg::registration georeg::trajectory nlohmann_json::nlohmann_json PRIVATE yaml-cpp)

@@ -19,15 +19,23 @@ add_library(georeg_trajectory
   baseline_calibration.cpp
   distributions.cpp
   earth_model.cpp
+  evaluate.cpp
   geodesy.cpp
   interval_statistics.cpp
   interpolation.cpp
   ins_filter.cpp
+  ins_output.cpp
   ins_smoother.cpp
   ins_state.cpp
   kalman_update.cpp
   latency.cpp
+  navigation_solution.cpp
   npy.cpp
+  planar_filter.cpp
+  planar_models.cpp
+  pose_trajectory_io.cpp
+  rts_smoother.cpp
+  simulate.cpp simulate_path.cpp simulate_sensors.cpp
   strapdown.cpp
   time_checks.cpp
   time_series.cpp

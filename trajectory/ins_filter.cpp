@@ -1,6 +1,7 @@
 #include "trajectory/ins_filter.hpp"
 
 #include "io/so3.hpp"
+#include "trajectory/navigation_solution.hpp"
 
 #include <algorithm>
 #include <array>
@@ -136,13 +137,21 @@ class ForwardFilter {
     std::size_t a = 0, j = 1;
     Eigen::Vector3d v = Eigen::Vector3d::Zero();
     bool found = false;
+    // The chord must be long against the fixes' noise: 20 sqrt(2) sigma keeps the course error
+    // near 1/20 rad; it may span up to 5 s.
     for (; j < fixes.size() && !found; ++j) {
       if (fixes[j].t_s < imu.front().t_s + opt_.alignment_window_s || in_outage(fixes[j].t_s)) continue;
-      while (a + 1 < j && fixes[j].t_s - fixes[a + 1].t_s >= 1.0) ++a;
-      const double dt = fixes[j].t_s - fixes[a].t_s;
-      if (dt < 0.5 || dt > 5.0) continue;
-      v = (fixes[j].p_t - fixes[a].p_t) / dt;
-      if (v.head<2>().norm() >= opt_.alignment_min_speed_mps) found = true;
+      const double min_chord = 20.0 * std::sqrt(2.0) * fixes[j].sigma_m.head<2>().maxCoeff();
+      for (a = j; a-- > 0;) {
+        if (fixes[j].t_s - fixes[a].t_s > 5.0 || in_outage(fixes[a].t_s)) break;
+        const Eigen::Vector3d chord = fixes[j].p_t - fixes[a].p_t;
+        if (chord.head<2>().norm() < min_chord) continue;
+        const double dt = fixes[j].t_s - fixes[a].t_s;
+        v = chord / dt;
+        v.z() = 0.0;  // GNSS heights are too noisy for a vertical speed; the odometer constraints set it
+        found = v.head<2>().norm() >= opt_.alignment_min_speed_mps;
+        break;
+      }
     }
     if (!found)
       throw std::invalid_argument("ins: no alignment: GNSS never shows a speed of " +
@@ -154,15 +163,35 @@ class ForwardFilter {
     if (it == imu.end()) throw std::invalid_argument("ins: alignment fix is after the last IMU sample");
     const std::size_t i0 = static_cast<std::size_t>(it - imu.begin());
 
-    // Forward acceleration over the window from the fixes' speeds, to take out of the levelling.
-    const double speed_fix = v.norm();
-    double accel_fwd = 0.0;
-    for (std::size_t k = a; k > 0; --k) {
-      const double dt = fixes[a].t_s - fixes[k - 1].t_s;
-      if (dt >= 1.0) {
-        const double speed_before = (fixes[a].p_t - fixes[k - 1].p_t).norm() / dt;
-        accel_fwd = (speed_fix - speed_before) / (0.5 * (fixes[fix].t_s - fixes[k - 1].t_s));
-        break;
+    // Speed and forward acceleration at the start: from the odometer when there is one (its
+    // noise is centimetres per second, a GNSS chord's decimetres), else from two GNSS chords.
+    const double t0 = imu[i0].t_s;
+    const double chord_speed = v.head<2>().norm();
+    double speed_now = chord_speed, accel_fwd = 0.0;
+    bool speed_from_odometer = false;
+    if (odo_.size() >= 2) {
+      auto after = std::lower_bound(odo_.begin(), odo_.end(), t0, [](const SpeedWindow& w, double t) { return w.t_s < t; });
+      if (after != odo_.begin() && after != odo_.end()) {
+        const auto before = std::prev(after);
+        const double span = after->t_s - before->t_s;
+        const double w = span > 0.0 ? (t0 - before->t_s) / span : 0.0;
+        speed_now = (1.0 + opt_.odometer_scale_error) * ((1.0 - w) * before->speed_mps + w * after->speed_mps);
+        // Acceleration over the levelling window.
+        auto back = std::lower_bound(odo_.begin(), odo_.end(), t0 - opt_.alignment_window_s,
+                                     [](const SpeedWindow& x, double t) { return x.t_s < t; });
+        if (back != odo_.end() && after->t_s > back->t_s)
+          accel_fwd = (1.0 + opt_.odometer_scale_error) * (after->speed_mps - back->speed_mps) / (after->t_s - back->t_s);
+        speed_from_odometer = true;
+      }
+    }
+    if (!speed_from_odometer) {
+      for (std::size_t k = a; k > 0; --k) {
+        const double dt = fixes[a].t_s - fixes[k - 1].t_s;
+        if (dt >= 1.0) {
+          const double speed_before = (fixes[a].p_t - fixes[k - 1].p_t).norm() / dt;
+          accel_fwd = (chord_speed - speed_before) / (0.5 * (fixes[fix].t_s - fixes[k - 1].t_s));
+          break;
+        }
       }
     }
     Eigen::Vector3d f_mean = Eigen::Vector3d::Zero();
@@ -175,7 +204,17 @@ class ForwardFilter {
     f_mean.x() -= accel_fwd;
     const double roll = std::atan2(f_mean.y(), f_mean.z());
     const double pitch = std::atan2(f_mean.x(), std::hypot(f_mean.y(), f_mean.z()));
-    const double course = std::atan2(v.x(), v.y());  // clockwise from north
+    // The chord velocity belongs to the middle of the chord: turn it to the start time with the
+    // yaw rate integrated since (a 1 s chord in a 50 m circle at 10 m/s is already 6 deg behind),
+    // and bring its length forward with the along-track acceleration.
+    const double t_mid = 0.5 * (fixes[a].t_s + fixes[fix].t_s);
+    double yaw_change = 0.0;
+    for (std::size_t k = 1; k < imu.size() && imu[k].t_s <= imu[i0].t_s; ++k)
+      if (imu[k].t_s > t_mid) yaw_change += 0.5 * (imu[k - 1].gyro.z() + imu[k].gyro.z() - 2.0 * opt_.gyro_bias.z()) *
+                                            (imu[k].t_s - imu[k - 1].t_s);
+    const double speed_h = speed_from_odometer ? speed_now : chord_speed + accel_fwd * (t0 - t_mid);
+    const double course = std::atan2(v.x(), v.y()) - yaw_change;  // clockwise from north
+    v.head<2>() = speed_h * Eigen::Vector2d(std::sin(course), std::cos(course));
     const double heading = course + opt_.mount_pitch_yaw_rad.y();
 
     x_.gyro_bias = opt_.gyro_bias;
@@ -186,7 +225,7 @@ class ForwardFilter {
     x_.mount_pitch_yaw = opt_.mount_pitch_yaw_rad;
     const Eigen::Vector3d p_fix = fixes[fix].p_t;
     const Eigen::Matrix3d R_t_body =
-        frame_.R_enu_t(p_fix).transpose() * rotation_from_roll_pitch_heading(roll, pitch, heading);
+        frame_.R_enu_t(p_fix).transpose() * R_level_body_from_rph(Eigen::Vector3d(roll, pitch, heading));
     x_.nav.t_s = imu[i0].t_s;
     x_.nav.q_t_body = Eigen::Quaterniond(R_t_body).normalized();
     x_.nav.v_t = v;
@@ -196,9 +235,19 @@ class ForwardFilter {
                                                           : fixes[fix].sigma_m.maxCoeff();
     StateVector sigma = StateVector::Zero();
     sigma.segment<3>(kPos).setConstant(sp);
-    sigma.segment<3>(kVel).setConstant(opt_.initial_velocity_sigma_mps);
+    // Velocity and course from the chord carry the fixes' noise (and the acceleration over the
+    // chord): the initial sigmas are at least what that implies.
+    const double chord_dt = fixes[fix].t_s - fixes[a].t_s;
+    const double chord_len = v.head<2>().norm() * chord_dt;
+    const double sigma_h = fixes[fix].sigma_m.head<2>().maxCoeff();
+    // Across track the chord's direction error times the speed; along track the speed's error.
+    const double along = speed_from_odometer ? opt_.odometer_sigma_mps + std::abs(opt_.initial_odometer_scale_sigma * speed_now)
+                                             : std::sqrt(2.0) * sigma_h / chord_dt + std::abs(accel_fwd) * 0.5 * chord_dt;
+    const double across = speed_h * std::sqrt(2.0) * sigma_h / chord_len;
+    sigma.segment<3>(kVel).setConstant(std::max({opt_.initial_velocity_sigma_mps, along, across}));
+    sigma(kVel + 2) = std::max(sigma(kVel + 2), 0.5);
     sigma.segment<2>(kAtt).setConstant(opt_.initial_roll_pitch_sigma_rad);
-    sigma(kAtt + 2) = opt_.initial_heading_sigma_rad;
+    sigma(kAtt + 2) = std::max(opt_.initial_heading_sigma_rad, std::sqrt(2.0) * sigma_h / chord_len);
     sigma.segment<3>(kGyroBias).setConstant(opt_.initial_gyro_bias_sigma);
     sigma.segment<3>(kAccelBias).setConstant(opt_.initial_accel_bias_sigma);
     sigma(kOdoScale) = opt_.initial_odometer_scale_sigma;
@@ -373,18 +422,25 @@ class ForwardFilter {
     InsEpoch& epoch = sol_.epochs.back();
     Eigen::VectorXd dx = Eigen::VectorXd::Zero(kNumStates);
     Eigen::MatrixXd P = P_;
-    InsUpdateRecord record{epoch.nominal.nav.t_s, sensor, index, tested_update(dx, P, d, H, R, opt_.tests), false};
+    // A run of GNSS fixes all found outlying is no longer a run of outliers but a filter that has
+    // lost the truth: the next fix is then taken without snooping, on an inflated prediction.
+    const bool gnss = sensor == InsUpdateRecord::Sensor::GnssPosition;
+    const bool recover = gnss && gnss_exclusion_run_ >= kMaxGnssExclusionRun;
+    TestLevels levels = opt_.tests;
+    if (recover) levels.snooping = false;
+    InsUpdateRecord record{epoch.nominal.nav.t_s, sensor, index, tested_update(dx, P, d, H, R, levels), false};
     const bool first_update_here = epoch.correction.isZero(0.0) && epoch.noise_factor == 1.0;
-    if (!record.test.global_passed && record.test.num_excluded == 0 && first_update_here &&
+    if (!record.test.global_passed && (record.test.num_excluded == 0 || recover) && first_update_here &&
         sol_.epochs.size() >= 2 && opt_.system_noise_inflation > 1.0) {
       const InsEpoch& previous = sol_.epochs[sol_.epochs.size() - 2];
       P_ = epoch.Phi * previous.P * epoch.Phi.transpose() + masked_noise(epoch.dt_s, opt_.system_noise_inflation);
       epoch.noise_factor = opt_.system_noise_inflation;
       dx.setZero();
       P = P_;
-      record.test = tested_update(dx, P, d, H, R, opt_.tests);
+      record.test = tested_update(dx, P, d, H, R, levels);
       record.system_noise_inflated = true;
     }
+    if (gnss) gnss_exclusion_run_ = record.test.num_excluded > 0 ? gnss_exclusion_run_ + 1 : 0;
     P_ = 0.5 * (P + P.transpose());
     const StateVector dxs = dx;
     x_.correct(dxs);
@@ -404,6 +460,8 @@ class ForwardFilter {
   StateMatrix P_ = StateMatrix::Zero();
   double t_cov_ = 0.0;
   std::size_t next_gnss_ = 0, next_vel_ = 0, next_odo_ = 0;
+  static constexpr std::size_t kMaxGnssExclusionRun = 5;
+  std::size_t gnss_exclusion_run_ = 0;
 };
 
 }  // namespace

@@ -2,7 +2,6 @@
 
 #include "io/so3.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 namespace georeg::trajectory {
@@ -29,24 +28,6 @@ ImuSample interpolate_sample(const ImuSample& s0, const ImuSample& s1, double t_
   const double span = s1.t_s - s0.t_s;
   const double a = span > 0.0 ? (t_s - s0.t_s) / span : 0.0;
   return {t_s, (1.0 - a) * s0.gyro + a * s1.gyro, (1.0 - a) * s0.accel + a * s1.accel};
-}
-
-Eigen::Matrix3d rotation_from_roll_pitch_heading(double roll, double pitch, double heading) {
-  return (Eigen::AngleAxisd(0.5 * M_PI - heading, Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(-pitch, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
-}
-
-Eigen::Vector3d roll_pitch_heading(const Eigen::Matrix3d& R) {
-  // R = Rz(yaw) Ry(-pitch) Rx(roll) with yaw = pi/2 - heading. Body x in ENU: (cos p cos y, cos p sin y, sin p).
-  const double pitch = std::asin(std::clamp(R(2, 0), -1.0, 1.0));
-  const double yaw = std::atan2(R(1, 0), R(0, 0));
-  // Third row of Rz Ry(-p) Rx(r): (sin p, cos p sin r, cos p cos r).
-  const double roll = std::atan2(R(2, 1), R(2, 2));
-  double heading = 0.5 * M_PI - yaw;
-  heading = std::remainder(heading, 2.0 * M_PI);
-  if (heading < 0.0) heading += 2.0 * M_PI;
-  return {roll, pitch, heading};
 }
 
 }  // namespace georeg::trajectory

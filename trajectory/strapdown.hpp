@@ -38,10 +38,4 @@ void strapdown_step(NavState& state, const ImuSample& s0, const ImuSample& s1, c
 /// Linear interpolation of two samples at time t (s0.t_s <= t <= s1.t_s).
 ImuSample interpolate_sample(const ImuSample& s0, const ImuSample& s1, double t_s);
 
-/// Roll, pitch, heading [rad] of a FLU body in local ENU axes: R_enu_body = Rz(pi/2 - heading)
-/// * Ry(-pitch) * Rx(roll), heading clockwise from north, pitch nose-up positive, roll right-wing-down
-/// positive (the aerospace convention carried over from NED/FRD to ENU/FLU).
-Eigen::Vector3d roll_pitch_heading(const Eigen::Matrix3d& R_enu_body);
-Eigen::Matrix3d rotation_from_roll_pitch_heading(double roll, double pitch, double heading);
-
 }  // namespace georeg::trajectory

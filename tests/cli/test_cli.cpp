@@ -397,3 +397,102 @@ TEST_F(Cli, SensorsInspectMappedCsvStreams) {
   EXPECT_NE(r.out.find("odo_speed [m/s]"), std::string::npos);
   EXPECT_NE(r.out.find("0 backward steps"), std::string::npos);
 }
+
+// --- georeg trajectory evaluate ---------------------------------------------------------------
+
+namespace {
+
+/// Inputs written outside the Cli work dir, so expect_error's "nothing written" check still holds.
+struct InputDir {
+  fs::path dir;
+  explicit InputDir(const std::string& name)
+      : dir(fs::temp_directory_path() / ("georeg_cli_in_" + std::to_string(::getpid()) + "_" + name)) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  ~InputDir() { fs::remove_all(dir); }
+  std::string write(const std::string& name, const std::string& text) const {
+    std::ofstream((dir / name).string()) << text;
+    return (dir / name).string();
+  }
+};
+
+const std::string kComma = "trajectory/comma2k19_example1/csv/";
+
+}  // namespace
+
+TEST_F(Cli, TrajectoryEvaluateComma2k19WritesMetrics) {
+  const CliRun r = run("trajectory evaluate --est " + data_path(kComma + "gnss_ublox_fix.csv") +
+                       " --est-format comma2k19-gnss --ref " + data_path(kComma + "reference_pose.csv") +
+                       " --ref-format comma2k19 --rpe-delta 10m --out " + path("metrics.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  EXPECT_NE(r.out.find("ATE horizontal RMS"), std::string::npos) << r.out;
+  std::ifstream in(path("metrics.json"));
+  const nlohmann::json j = nlohmann::json::parse(in);
+  for (const char* key : {"ate_h_rms_m", "ate_3d_rms_m", "heading_rms_deg", "max_h_error_m", "ate_up_rms_m",
+                          "along_track_rms_m", "cross_track_rms_m", "roll_rms_deg", "pitch_rms_deg", "rpe", "counts",
+                          "settings", "alignment", "frame", "warnings"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  // The README's figure for the u-blox fixes at t_boot_s.
+  EXPECT_NEAR(j["ate_h_rms_m"].get<double>(), 1.47, 0.05);
+  EXPECT_NEAR(j["max_h_error_m"].get<double>(), 2.46, 0.05);
+  EXPECT_TRUE(j["heading_rms_deg"].is_null());  // fixes carry no attitude
+  EXPECT_EQ(j["counts"]["estimate"].get<int>(), 579);
+  EXPECT_EQ(j["counts"]["matched"].get<int>(), 579);
+  EXPECT_EQ(j["settings"]["alignment"].get<std::string>(), "none");
+  EXPECT_EQ(j["settings"]["rpe_unit"].get<std::string>(), "m");
+  EXPECT_GT(j["rpe"]["pairs"].get<int>(), 500);
+}
+
+TEST_F(Cli, TrajectoryEvaluateTumWithOffsetWindowAndAlignment) {
+  InputDir in("tum");
+  std::string ref = "# world: unspecified\n", est;
+  for (int k = 0; k <= 100; ++k) {  // 1 m/s east, heading east (90 deg about z from north = x east)
+    const std::string t = std::to_string(k * 0.5), x = std::to_string(0.5 * k);
+    ref += t + " " + x + " 0 0 0 0 0 1\n";
+    est += t + " " + x + " 0.75 0 0 0 0 1\n";  // 0.75 m to the left of track
+  }
+  const std::string ref_file = in.write("ref.tum", ref), est_file = in.write("est.txt", est);
+  CliRun r = run("trajectory evaluate --est " + est_file + " --ref " + ref_file + " --window 10:40 --out " +
+                 path("m.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(path("m.json")));
+  EXPECT_NEAR(j["ate_h_rms_m"].get<double>(), 0.75, 1e-12);
+  EXPECT_NEAR(j["cross_track_mean_m"].get<double>(), 0.75, 1e-12);
+  EXPECT_NEAR(j["heading_rms_deg"].get<double>(), 0.0, 1e-12);
+  EXPECT_EQ(j["counts"]["matched"].get<int>(), 61);
+  EXPECT_EQ(j["counts"]["outside_window"].get<int>(), 40);
+  EXPECT_EQ(j["settings"]["window_start_s"].get<double>(), 10.0);
+  r = run("trajectory evaluate --est " + est_file + " --ref " + ref_file + " --align origin --out " + path("m.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  j = nlohmann::json::parse(std::ifstream(path("m.json")));
+  EXPECT_NEAR(j["ate_3d_rms_m"].get<double>(), 0.0, 1e-12);
+  EXPECT_EQ(j["alignment"]["method"].get<std::string>(), "origin");
+}
+
+TEST_F(Cli, TrajectoryEvaluateBadInput) {
+  InputDir in("bad");
+  const std::string ref = in.write("ref.tum", "1 0 0 0 0 0 0 1\n2 1 0 0 0 0 0 1\n");
+  const std::string bad = in.write("bad.tum", "1 0 0 0 0 0 0 1\n2 1 0 0 0 0 1\n");
+  // Missing estimate file.
+  expect_error(run("trajectory evaluate --est " + in.dir.string() + "/none.tum --ref " + ref + " --out " +
+                   path("m.json")),
+               {"none.tum"});
+  // Malformed line: the file, the line and what was expected.
+  expect_error(run("trajectory evaluate --est " + bad + " --ref " + ref + " --out " + path("m.json")),
+               {"bad.tum", "line 2", "expected 8"});
+  // Unknown extension, unknown format, bad option values, no time overlap.
+  expect_error(run("trajectory evaluate --est " + in.write("e.dat", "1 0 0 0 0 0 0 1\n") + " --ref " + ref +
+                   " --out " + path("m.json")),
+               {"e.dat", "extension"});
+  expect_error(run("trajectory evaluate --est " + ref + " --est-format evo --ref " + ref + " --out " + path("m.json")),
+               {"unknown trajectory format 'evo'"});
+  expect_error(run("trajectory evaluate --est " + ref + " --ref " + ref + " --align affine --out " + path("m.json")),
+               {"alignment 'affine'"});
+  expect_error(run("trajectory evaluate --est " + ref + " --ref " + ref + " --rpe-delta 10km --out " + path("m.json")),
+               {"--rpe-delta"});
+  expect_error(run("trajectory evaluate --est " + ref + " --ref " + ref + " --time-offset 100 --out " + path("m.json")),
+               {"no estimate epoch"});
+}

@@ -4,3 +4,8 @@ georeg_add_test(test_statistics SOURCES test_statistics.cpp LIBS georeg::traject
 georeg_add_test(test_calibration SOURCES test_calibration.cpp LIBS georeg::trajectory)
 georeg_add_test(test_kalman_update SOURCES test_kalman_update.cpp LIBS georeg::trajectory)
 georeg_add_test(test_ins_comma2k19 SOURCES test_ins_comma2k19.cpp LIBS georeg::pipeline)
+georeg_add_test(test_simulate SOURCES test_simulate.cpp LIBS georeg::trajectory)
+georeg_add_test(test_evaluate SOURCES test_evaluate.cpp LIBS georeg::trajectory)
+georeg_add_test(test_planar_filter SOURCES test_planar_filter.cpp LIBS georeg::pipeline)
+georeg_add_test(test_pose_trajectory_io SOURCES test_pose_trajectory_io.cpp LIBS georeg::trajectory)
+georeg_add_test(test_ins_simulated SOURCES test_ins_simulated.cpp LIBS georeg::trajectory)

@@ -5,14 +5,15 @@
 #include "pipeline/sensor_calibration.hpp"
 #include "test_data.hpp"
 #include "trajectory/ins_filter.hpp"
+#include "trajectory/evaluate.hpp"
+#include "trajectory/ins_output.hpp"
 #include "trajectory/ins_smoother.hpp"
+#include "trajectory/pose_trajectory_io.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <random>
-#include <sstream>
 
 using namespace georeg;
 using namespace georeg::trajectory;
@@ -21,28 +22,8 @@ namespace {
 
 const std::string kDir = "trajectory/comma2k19_example1/";
 
-struct Reference {
-  std::vector<double> t;
-  std::vector<Eigen::Vector3d> ecef;
-  std::vector<Eigen::Quaterniond> q_ecef_cam;
-};
-
-Reference read_reference() {
-  std::ifstream in(test::data_path(kDir + "csv/reference_pose.csv"));
-  std::string line;
-  std::getline(in, line);
-  Reference r;
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::vector<double> v;
-    std::string f;
-    while (std::getline(ss, f, ',')) v.push_back(std::stod(f));
-    r.t.push_back(v[0]);
-    r.ecef.emplace_back(v[3], v[4], v[5]);
-    r.q_ecef_cam.emplace_back(v[9], v[10], v[11], v[12]);
-  }
-  return r;
-}
+/// The fused camera reference (ECEF poses, camera forward-right-down turned to FLU by the reader).
+PoseTrajectory read_reference() { return read_comma2k19_pose_csv(test::data_path(kDir + "csv/reference_pose.csv")); }
 
 struct Drive {
   InsInputs inputs;
@@ -76,36 +57,14 @@ Drive load_drive(bool raw_gyro) {
 
 struct Errors {
   double h_rms = 0, heading_rms_deg = 0, max_h = 0;
-  std::size_t n = 0;
 };
 
-/// Horizontal and heading errors of the epochs against the reference, interpolated linearly.
-Errors evaluate(const InsSolution& s, const Reference& ref, double t0 = -1e300, double t1 = 1e300) {
-  Errors e;
-  double sh = 0, sy = 0;
-  std::size_t j = 0;
-  for (const InsEpoch& ep : s.epochs) {
-    const double t = ep.nominal.nav.t_s;
-    if (t < t0 || t > t1 || t < ref.t.front() || t > ref.t.back()) continue;
-    while (j + 1 < ref.t.size() && ref.t[j + 1] < t) ++j;
-    const double a = (t - ref.t[j]) / (ref.t[j + 1] - ref.t[j]);
-    const Eigen::Vector3d ecef = (1 - a) * ref.ecef[j] + a * ref.ecef[j + 1];
-    const Eigen::Vector3d p_ref = s.frame.from_ecef(Ecef{ecef});
-    const Eigen::Vector3d dp = s.frame.R_enu_t(p_ref) * (ep.nominal.nav.p_t - p_ref);
-    const double h = dp.head<2>().norm();
-    sh += h * h;
-    e.max_h = std::max(e.max_h, h);
-    // Heading of the camera x axis (forward) in local ENU.
-    const Eigen::Vector3d x_ecef = ref.q_ecef_cam[j].slerp(a, ref.q_ecef_cam[j + 1]) * Eigen::Vector3d::UnitX();
-    const Eigen::Vector3d x_enu = R_enu_ecef(s.frame.to_geodetic(p_ref)) * x_ecef;
-    const Eigen::Vector3d x_est = s.frame.R_enu_t(ep.nominal.nav.p_t) * (ep.nominal.nav.q_t_body * Eigen::Vector3d::UnitX());
-    const double dy = std::remainder(std::atan2(x_est.x(), x_est.y()) - std::atan2(x_enu.x(), x_enu.y()), 2 * M_PI);
-    sy += dy * dy;
-    ++e.n;
-  }
-  e.h_rms = std::sqrt(sh / e.n);
-  e.heading_rms_deg = std::sqrt(sy / e.n) * 180 / M_PI;
-  return e;
+/// Horizontal and heading errors of the epochs against the reference (trajectory/evaluate.hpp).
+Errors evaluate(const InsSolution& s, const PoseTrajectory& ref) {
+  EvaluateOptions o;
+  o.rpe = false;
+  const MetricsResult m = trajectory::evaluate(to_pose_trajectory(to_navigation_solution(s, TimeScale::DeviceBoot)), ref, o);
+  return {m.ate_h_rms_m, m.heading_rms_deg, m.max_h_error_m};
 }
 
 /// The drive's settings: noise for a phone-grade MEMS IMU, u-blox fixes at 1 m / 2 m, the antenna
@@ -125,7 +84,7 @@ InsOptions drive_options() {
 
 /// Forward-filter horizontal error at the end of a GNSS outage starting at t0: at the last epoch
 /// before the first GNSS update after t0.
-double error_at_outage_end(const InsSolution& s, const Reference& ref, double t0) {
+double error_at_outage_end(const InsSolution& s, const PoseTrajectory& ref, double t0) {
   double t_first_fix = 1e300;
   for (const auto& u : s.updates)
     if (u.sensor == InsUpdateRecord::Sensor::GnssPosition && u.t_s > t0) {
@@ -144,7 +103,7 @@ double error_at_outage_end(const InsSolution& s, const Reference& ref, double t0
 
 TEST(InsComma2k19, FilterAndSmootherAgainstReference) {
   const Drive d = load_drive(false);
-  const Reference ref = read_reference();
+  const PoseTrajectory ref = read_reference();
   const InsOptions o = drive_options();
   InsSolution s = run_ins_filter(d.inputs, o, d.frame);
   const Errors forward = evaluate(s, ref);
@@ -173,10 +132,10 @@ TEST(InsComma2k19, FilterAndSmootherAgainstReference) {
 
 TEST(InsComma2k19, BridgesTwentySecondGnssOutage) {
   const Drive d = load_drive(false);
-  const Reference ref = read_reference();
+  const PoseTrajectory ref = read_reference();
   InsOptions o = drive_options();
-  o.gnss_outage_start_s = ref.t.front() + 20.0;
-  o.gnss_outage_end_s = ref.t.front() + 40.0;
+  o.gnss_outage_start_s = ref.t_s.front() + 20.0;
+  o.gnss_outage_end_s = ref.t_s.front() + 40.0;
   const double with_odometer = error_at_outage_end(run_ins_filter(d.inputs, o, d.frame), ref, o.gnss_outage_start_s);
   o.use_odometer = false;
   o.use_nhc = false;
@@ -191,7 +150,7 @@ TEST(InsComma2k19, BridgesTwentySecondGnssOutage) {
 
 TEST(InsComma2k19, DisplacedFixesAreFlaggedAndExcluded) {
   Drive d = load_drive(false);
-  const Reference ref = read_reference();
+  const PoseTrajectory ref = read_reference();
   const InsOptions o = drive_options();
   InsSolution clean = run_ins_filter(d.inputs, o, d.frame);
   smooth_ins(clean, o);
@@ -228,7 +187,7 @@ TEST(InsComma2k19, RawGyroBiasIsEstimated) {
   // The uncalibrated gyro carries Android's ~0.068 rad/s bias on the down axis (README); the
   // filter must find it from GNSS and odometer alone.
   const Drive d = load_drive(true);
-  const Reference ref = read_reference();
+  const PoseTrajectory ref = read_reference();
   InsOptions o = drive_options();
   o.initial_gyro_bias_sigma = 0.1;
   InsSolution s = run_ins_filter(d.inputs, o, d.frame);

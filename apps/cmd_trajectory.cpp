@@ -1,0 +1,105 @@
+// `georeg trajectory --config traj.yaml --out traj.csv [--smooth] [--set key=value ...]`: the 3-D
+// INS/GNSS/odometer filter (and smoother) on the streams the YAML names, writing the trajectory
+// CSV, a per-update test log, and a summary. `georeg trajectory evaluate` is its subcommand
+// (apps/cmd_trajectory_evaluate.cpp).
+
+#include "apps/commands.hpp"
+#include "pipeline/trajectory_config.hpp"
+#include "trajectory/ins_output.hpp"
+#include "trajectory/ins_smoother.hpp"
+#include "trajectory/pose_trajectory_io.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <stdexcept>
+
+namespace georeg::apps {
+
+namespace {
+
+namespace tj = georeg::trajectory;
+
+struct TrajectoryArgs {
+  std::string config, out, tests_log, model = "ins";
+  std::vector<std::string> overrides;
+  bool smooth = false, quiet = false;
+};
+
+int run_trajectory(const TrajectoryArgs& a) {
+  if (a.config.empty()) throw std::invalid_argument("--config is required (or use `georeg trajectory evaluate`)");
+  if (a.out.empty()) throw std::invalid_argument("--out is required");
+  std::vector<std::string> overrides = a.overrides;
+  overrides.push_back("model=" + a.model);
+  const pipeline::TrajectoryConfig c = pipeline::load_trajectory_config(a.config, overrides);
+  const tj::TangentFrame frame(c.origin);
+  tj::InsSolution s = tj::run_ins_filter(c.inputs, c.options, frame, [&](double f) {
+    if (!a.quiet) std::fprintf(stderr, "\rforward filter %3.0f %%", 100.0 * f);
+  });
+  if (!a.quiet) std::fprintf(stderr, "\n");
+  if (a.smooth) tj::smooth_ins(s, c.options);
+
+  const std::string log = a.tests_log.empty() ? std::filesystem::path(a.out).replace_extension(".tests.csv").string() : a.tests_log;
+  tj::write_navigation_csv(a.out, tj::to_navigation_solution(s, c.time_scale));
+  tj::write_ins_test_log(log, s);
+
+  // Summary: epochs, rejections per sensor, final sigmas and calibration states.
+  struct Count {
+    std::size_t updates = 0, failed = 0, excluded = 0, inflated = 0;
+  };
+  std::map<std::string, Count> counts;
+  for (const auto& u : s.updates) {
+    Count& k = counts[tj::to_string(u.sensor)];
+    ++k.updates;
+    k.failed += !u.test.global_passed;
+    k.excluded += u.test.num_excluded;
+    k.inflated += u.system_noise_inflated;
+  }
+  const auto& last = s.epochs.back();
+  const auto& n = last.nominal;
+  namespace ins = tj::ins;
+  auto sd = [&](int i) { return std::sqrt(last.P(i, i)); };
+  std::printf("georeg trajectory: %zu epochs (%s) from %zu IMU samples, %zu GNSS fixes, %zu odometer samples; %.1f s\n",
+              s.epochs.size(), a.smooth ? "smoothed" : "forward filter", c.imu_samples, c.gnss_fixes, c.odometer_samples,
+              n.nav.t_s - s.alignment_time_s);
+  if (s.imu_samples_dropped || s.imu_gaps)
+    std::printf("  IMU: %zu samples dropped (time not increasing), %zu gaps bridged\n", s.imu_samples_dropped, s.imu_gaps);
+  for (const auto& [sensor, k] : counts)
+    std::printf("  %-14s %6zu updates, global test failed %zu, observations excluded %zu, system noise inflated %zu\n",
+                sensor.c_str(), k.updates, k.failed, k.excluded, k.inflated);
+  std::printf("  final sigma: position %.3f %.3f %.3f m, heading %.3f deg\n", sd(ins::kPos), sd(ins::kPos + 1), sd(ins::kPos + 2),
+              sd(ins::kAtt + 2) * 180.0 / M_PI);
+  std::printf("  GNSS lever arm %.3f %.3f %.3f m (+- %.3f %.3f %.3f), latency %.3f +- %.3f s (prior from %s)\n",
+              n.gnss_lever_arm.x(), n.gnss_lever_arm.y(), n.gnss_lever_arm.z(), sd(ins::kLeverArm), sd(ins::kLeverArm + 1),
+              sd(ins::kLeverArm + 2), n.gnss_latency_s, sd(ins::kGnssLatency), c.latency_source.c_str());
+  std::printf("  odometer scale error %.5f +- %.5f, mounting pitch %.2f yaw %.2f deg, gyro bias %.5f %.5f %.5f rad/s\n",
+              n.odometer_scale_error, sd(ins::kOdoScale), n.mount_pitch_yaw.x() * 180.0 / M_PI,
+              n.mount_pitch_yaw.y() * 180.0 / M_PI, n.gyro_bias.x(), n.gyro_bias.y(), n.gyro_bias.z());
+  std::printf("  wrote %s and %s\n", a.out.c_str(), log.c_str());
+  return 0;
+}
+
+}  // namespace
+
+void add_trajectory_command(CLI::App& app, Command& run) {
+  auto a = std::make_shared<TrajectoryArgs>();
+  CLI::App* cmd = app.add_subcommand("trajectory", "Estimate a trajectory from GNSS, IMU and odometer (or evaluate one)");
+  cmd->require_subcommand(0, 1);
+  cmd->add_option("--config", a->config, "YAML naming streams, column maps, lever arms, noise and test levels");
+  cmd->add_option("--out", a->out, "trajectory CSV to write (time, E/N/U, lat/lon/h, roll/pitch/heading, velocity, sigmas)");
+  cmd->add_flag("--smooth", a->smooth, "Rauch-Tung-Striebel smoother after the forward filter (post-processing)");
+  cmd->add_option("--model", a->model, "ins (3-D error-state filter)")->check(CLI::IsMember({"ins"}));
+  cmd->add_option("--set", a->overrides, "override a YAML key: --set gnss.sigma_m=[2,2,4] (repeatable)");
+  cmd->add_option("--tests-log", a->tests_log, "per-update test log CSV (default: OUT with .tests.csv)");
+  cmd->add_flag("--quiet", a->quiet, "no progress on stderr");
+  add_trajectory_evaluate_command(*cmd, run);
+  CLI::App* evaluate = cmd->get_subcommand("evaluate");
+  cmd->callback([&run, a, evaluate]() {
+    if (evaluate->parsed()) return;
+    run = [a]() { return run_trajectory(*a); };
+  });
+}
+
+}  // namespace georeg::apps

@@ -1,0 +1,289 @@
+#include "pipeline/trajectory_config.hpp"
+
+#include "io/error.hpp"
+#include "pipeline/sensor_calibration.hpp"
+#include "pipeline/sensor_streams.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace georeg::pipeline {
+
+namespace fs = std::filesystem;
+namespace tj = georeg::trajectory;
+
+namespace {
+
+/// Key-checked access to the YAML tree; every error names the file, the line and the key path.
+class Reader {
+ public:
+  explicit Reader(std::string path) : path_(std::move(path)) {}
+
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& problem) const {
+    const YAML::Mark m = n.Mark();
+    throw io::InputError(path_, m.line >= 0 ? "line " + std::to_string(m.line + 1) : "", "key '" + key + "': " + problem);
+  }
+
+  void keys(const YAML::Node& n, const std::string& where, std::initializer_list<const char*> allowed) const {
+    if (!n.IsMap()) fail(n, where, "expected a mapping");
+    for (const auto& kv : n) {
+      const std::string k = kv.first.as<std::string>();
+      bool ok = false;
+      for (const char* a : allowed) ok = ok || k == a;
+      if (!ok) {
+        std::string list;
+        for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+        fail(kv.first, join(where, k), "unknown key (expected one of: " + list + ")");
+      }
+    }
+  }
+
+  static std::string join(const std::string& where, const std::string& k) { return where.empty() ? k : where + "." + k; }
+
+  double number(const YAML::Node& parent, const std::string& where, const char* k, double fallback) const {
+    const YAML::Node n = parent[k];
+    if (!n) return fallback;
+    return as_number(n, join(where, k));
+  }
+  double required_number(const YAML::Node& parent, const std::string& where, const char* k) const {
+    const YAML::Node n = parent[k];
+    if (!n) fail(parent, join(where, k), "missing (required)");
+    return as_number(n, join(where, k));
+  }
+  double as_number(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) fail(n, key, "expected a number");
+    try {
+      const double v = n.as<double>();
+      if (!std::isfinite(v)) fail(n, key, "not finite");
+      return v;
+    } catch (const YAML::Exception&) {
+      fail(n, key, "expected a number, got '" + n.Scalar() + "'");
+    }
+  }
+  std::string text(const YAML::Node& parent, const std::string& where, const char* k, bool required,
+                   const std::string& fallback = "") const {
+    const YAML::Node n = parent[k];
+    if (!n) {
+      if (required) fail(parent, join(where, k), "missing (required)");
+      return fallback;
+    }
+    if (!n.IsScalar()) fail(n, join(where, k), "expected a text value");
+    return n.Scalar();
+  }
+  Eigen::Vector3d vector3(const YAML::Node& parent, const std::string& where, const char* k, bool required,
+                          const Eigen::Vector3d& fallback = Eigen::Vector3d::Zero()) const {
+    const YAML::Node n = parent[k];
+    if (!n) {
+      if (required) fail(parent, join(where, k), "missing (required; three numbers [x, y, z])");
+      return fallback;
+    }
+    if (!n.IsSequence() || n.size() != 3) fail(n, join(where, k), "expected three numbers [x, y, z]");
+    return {as_number(n[0], join(where, k)), as_number(n[1], join(where, k)), as_number(n[2], join(where, k))};
+  }
+  bool flag(const YAML::Node& parent, const std::string& where, const char* k, bool fallback) const {
+    const YAML::Node n = parent[k];
+    if (!n) return fallback;
+    try {
+      return n.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(n, join(where, k), "expected true or false");
+    }
+  }
+
+ private:
+  std::string path_;
+};
+
+/// "a.b.c=value": sets root[a][b][c] to the YAML value.
+void apply_override(YAML::Node& root, const std::string& assignment, const std::string& path) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw std::invalid_argument("--set '" + assignment + "': expected key.path=value");
+  const std::string key = assignment.substr(0, eq);
+  YAML::Node value;
+  try {
+    value = YAML::Load(assignment.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument("--set '" + assignment + "': bad YAML value: " + e.msg);
+  }
+  std::vector<std::string> parts;
+  std::stringstream ss(key);
+  for (std::string p; std::getline(ss, p, '.');) {
+    if (p.empty()) throw std::invalid_argument("--set '" + assignment + "': empty key component");
+    parts.push_back(p);
+  }
+  // yaml-cpp nodes are handles: walking with operator[] on copies edits the tree in place.
+  std::vector<YAML::Node> chain{root};
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node next = chain.back()[parts[i]];
+    if (next && !next.IsMap())
+      throw std::invalid_argument("--set '" + assignment + "': '" + parts[i] + "' in " + path + " is not a mapping");
+    chain.push_back(next);
+  }
+  chain.back()[parts.back()] = value;
+}
+
+std::string expand_env(const std::string& text, const std::string& path) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size();) {
+    if (text.compare(i, 2, "${") == 0) {
+      const auto end = text.find('}', i);
+      if (end == std::string::npos) throw io::InputError(path, "", "unterminated ${ in '" + text + "'");
+      const std::string name = text.substr(i + 2, end - i - 2);
+      const char* v = std::getenv(name.c_str());
+      if (!v || !*v) throw io::InputError(path, "", "environment variable " + name + " (used in '" + text + "') is not set");
+      out += v;
+      i = end + 1;
+    } else {
+      out += text[i++];
+    }
+  }
+  return out;
+}
+
+tj::TimeScale parse_time_scale(const std::string& s, const Reader& r, const YAML::Node& n) {
+  if (s == "relative") return tj::TimeScale::Relative;
+  if (s == "unix") return tj::TimeScale::Unix;
+  if (s == "gps_week_seconds") return tj::TimeScale::GpsWeekSeconds;
+  if (s == "device_boot") return tj::TimeScale::DeviceBoot;
+  r.fail(n, "time_scale", "unknown '" + s + "' (expected relative, unix, gps_week_seconds or device_boot)");
+}
+
+}  // namespace
+
+TrajectoryConfig load_trajectory_config(const std::string& yaml_path, const std::vector<std::string>& overrides) {
+  std::ifstream in(yaml_path);
+  if (!in) throw io::InputError(yaml_path, "", "cannot open the configuration file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  YAML::Node root;
+  try {
+    root = YAML::Load(buffer.str());
+  } catch (const YAML::Exception& e) {
+    throw io::InputError(yaml_path, "line " + std::to_string(e.mark.line + 1), "YAML syntax error: " + e.msg);
+  }
+  if (!root.IsMap()) throw io::InputError(yaml_path, "", "expected a mapping at the top level");
+  for (const std::string& o : overrides) apply_override(root, o, yaml_path);
+
+  const Reader r(yaml_path);
+  r.keys(root, "", {"model", "data_root", "time_scale", "imu", "odometer", "gnss", "tests"});
+  TrajectoryConfig c;
+  c.path = yaml_path;
+  c.model = r.text(root, "", "model", false, "ins");
+  if (c.model != "ins") r.fail(root["model"], "model", "unknown model '" + c.model + "' (expected ins)");
+  c.time_scale = parse_time_scale(r.text(root, "", "time_scale", false, "relative"), r, root);
+  const fs::path yaml_dir = fs::absolute(yaml_path).parent_path();
+  const fs::path data_root = root["data_root"] ? fs::path(expand_env(r.text(root, "", "data_root", true), yaml_path)) : yaml_dir;
+  auto data_file = [&](const YAML::Node& n, const std::string& where) {
+    const fs::path p = expand_env(r.text(n, where, "file", true), yaml_path);
+    return (p.is_absolute() ? p : data_root / p).string();
+  };
+  auto map_file = [&](const YAML::Node& n, const std::string& where) {
+    const fs::path p = expand_env(r.text(n, where, "columns", true), yaml_path);
+    return (p.is_absolute() ? p : yaml_dir / p).string();
+  };
+  tj::InsOptions& o = c.options;
+
+  const YAML::Node imu = root["imu"];
+  if (!imu) r.fail(root, "imu", "missing (required stream)");
+  r.keys(imu, "imu", {"file", "columns", "axes", "gyro_noise_rad_per_sqrt_s", "accel_noise_mps2_per_sqrt_hz",
+                      "gyro_bias_walk_rad_per_s_sqrt_s", "accel_bias_walk_mps2_sqrt_s", "gyro_bias_sigma_rad_per_s",
+                      "accel_bias_sigma_mps2"});
+  const ImuAxes axes = [&] {
+    try {
+      return parse_imu_axes(r.text(imu, "imu", "axes", true));
+    } catch (const std::invalid_argument& e) {
+      r.fail(imu["axes"], "imu.axes", e.what());
+    }
+  }();
+  c.inputs.imu = read_imu_stream(data_file(imu, "imu"), map_file(imu, "imu"), axes);
+  o.gyro_noise_rad_per_sqrt_s = r.number(imu, "imu", "gyro_noise_rad_per_sqrt_s", o.gyro_noise_rad_per_sqrt_s);
+  o.accel_noise_mps2_per_sqrt_hz = r.number(imu, "imu", "accel_noise_mps2_per_sqrt_hz", o.accel_noise_mps2_per_sqrt_hz);
+  o.gyro_bias_walk = r.number(imu, "imu", "gyro_bias_walk_rad_per_s_sqrt_s", o.gyro_bias_walk);
+  o.accel_bias_walk = r.number(imu, "imu", "accel_bias_walk_mps2_sqrt_s", o.accel_bias_walk);
+  o.initial_gyro_bias_sigma = r.number(imu, "imu", "gyro_bias_sigma_rad_per_s", o.initial_gyro_bias_sigma);
+  o.initial_accel_bias_sigma = r.number(imu, "imu", "accel_bias_sigma_mps2", o.initial_accel_bias_sigma);
+  c.imu_samples = c.inputs.imu.size();
+  if (c.inputs.imu.empty()) r.fail(imu, "imu.file", "no IMU samples");
+  const double t_first = c.inputs.imu.front().t_s;
+
+  tj::ScalarSeries odometer;
+  if (const YAML::Node odo = root["odometer"]) {
+    r.keys(odo, "odometer", {"file", "columns", "stream", "sigma_mps", "scale_sigma", "interval_s", "nhc_sigma_mps",
+                             "mount_sigma_rad", "zupt_sigma_mps", "use_nhc", "use_zupt"});
+    odometer = read_scalar_stream(data_file(odo, "odometer"), map_file(odo, "odometer"),
+                                  r.text(odo, "odometer", "stream", false, "odo_speed"));
+    for (std::size_t i = 0; i < odometer.size(); ++i) c.inputs.odometer.push_back({odometer.t_s[i], odometer.values[i](0)});
+    o.odometer_sigma_mps = r.number(odo, "odometer", "sigma_mps", o.odometer_sigma_mps);
+    o.initial_odometer_scale_sigma = r.number(odo, "odometer", "scale_sigma", o.initial_odometer_scale_sigma);
+    o.odometer_interval_s = r.number(odo, "odometer", "interval_s", o.odometer_interval_s);
+    o.nhc_sigma_mps = r.number(odo, "odometer", "nhc_sigma_mps", o.nhc_sigma_mps);
+    o.initial_mount_sigma_rad = r.number(odo, "odometer", "mount_sigma_rad", o.initial_mount_sigma_rad);
+    o.zupt_sigma_mps = r.number(odo, "odometer", "zupt_sigma_mps", o.zupt_sigma_mps);
+    o.use_nhc = r.flag(odo, "odometer", "use_nhc", true);
+    o.use_zupt = r.flag(odo, "odometer", "use_zupt", true);
+  } else {
+    o.use_odometer = o.use_nhc = o.use_zupt = false;
+    o.initial_odometer_scale_sigma = o.initial_mount_sigma_rad = 0.0;
+  }
+  c.odometer_samples = c.inputs.odometer.size();
+
+  const YAML::Node gnss = root["gnss"];
+  if (!gnss) r.fail(root, "gnss", "missing (required stream)");
+  r.keys(gnss, "gnss", {"file", "columns", "sigma_m", "lever_arm_m", "lever_arm_sigma_m", "latency_s", "latency_sigma_s",
+                        "outage_s"});
+  const std::string latency = r.text(gnss, "gnss", "latency_s", false, "0");
+  const GnssStream fixes = read_gnss_stream(data_file(gnss, "gnss"), map_file(gnss, "gnss"), latency == "auto");
+  if (fixes.t_s.empty()) r.fail(gnss, "gnss.file", "no fixes");
+  const Eigen::Vector3d sigma = r.vector3(gnss, "gnss", "sigma_m", true);
+  if (!(sigma.minCoeff() > 0.0)) r.fail(gnss["sigma_m"], "gnss.sigma_m", "sigmas must be > 0");
+  o.gnss_lever_arm_m = r.vector3(gnss, "gnss", "lever_arm_m", true);
+  o.initial_lever_arm_sigma_m = r.number(gnss, "gnss", "lever_arm_sigma_m", 0.0);
+  c.origin = tj::Geodetic::from_degrees(fixes.lat_deg[0], fixes.lon_deg[0], fixes.h_m[0]);
+  const tj::TangentFrame frame(c.origin);
+  for (std::size_t i = 0; i < fixes.t_s.size(); ++i)
+    c.inputs.gnss.push_back(
+        {fixes.t_s[i], frame.from_geodetic(tj::Geodetic::from_degrees(fixes.lat_deg[i], fixes.lon_deg[i], fixes.h_m[i])), sigma});
+  c.gnss_fixes = fixes.t_s.size();
+  if (latency == "auto") {
+    if (odometer.empty()) r.fail(gnss["latency_s"], "gnss.latency_s", "auto needs an odometer stream (GNSS positions against odometer speed)");
+    tj::ScalarSeries yaw_rate;
+    yaw_rate.name = "gyro_z";
+    for (const auto& s : c.inputs.imu) yaw_rate.push_back(s.t_s, Eigen::Matrix<double, 1, 1>(s.gyro.z()));
+    const SensorCalibration cal = calibrate_sensors(fixes, yaw_rate, odometer);
+    o.gnss_latency_s = cal.gnss_position_latency_s;
+    o.initial_gnss_latency_sigma_s = cal.gnss_position_latency_s_sigma;
+    c.latency_source = "sensors (calibrate_sensors)";
+  } else {
+    o.gnss_latency_s = r.as_number(gnss["latency_s"] ? gnss["latency_s"] : YAML::Node(0.0), "gnss.latency_s");
+    o.initial_gnss_latency_sigma_s = r.number(gnss, "gnss", "latency_sigma_s", 0.0);
+    c.latency_source = "config";
+  }
+  if (const YAML::Node out = gnss["outage_s"]) {
+    if (!out.IsSequence() || out.size() != 2) r.fail(out, "gnss.outage_s", "expected [start, end] in seconds after the first IMU sample");
+    o.gnss_outage_start_s = t_first + r.as_number(out[0], "gnss.outage_s");
+    o.gnss_outage_end_s = t_first + r.as_number(out[1], "gnss.outage_s");
+  }
+
+  if (const YAML::Node t = root["tests"]) {
+    r.keys(t, "tests", {"alpha_global", "alpha_local", "power", "snooping", "system_noise_inflation"});
+    o.tests.alpha_global = r.number(t, "tests", "alpha_global", o.tests.alpha_global);
+    o.tests.alpha_local = r.number(t, "tests", "alpha_local", o.tests.alpha_local);
+    o.tests.power = r.number(t, "tests", "power", o.tests.power);
+    o.tests.snooping = r.flag(t, "tests", "snooping", o.tests.snooping);
+    o.system_noise_inflation = r.number(t, "tests", "system_noise_inflation", o.system_noise_inflation);
+  }
+  try {
+    o.validate();
+  } catch (const std::invalid_argument& e) {
+    throw io::InputError(yaml_path, "", e.what());
+  }
+  return c;
+}
+
+}  // namespace georeg::pipeline
