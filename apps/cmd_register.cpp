@@ -4,6 +4,7 @@
 #include "io/matrix_text.hpp"
 #include "io/point_cloud_io.hpp"
 #include "pipeline/registration_report.hpp"
+#include "registration/coarse_registration.hpp"
 #include "registration/registration.hpp"
 
 #include <cstdio>
@@ -20,6 +21,11 @@ struct RegisterArgs {
   std::string kernel = "none";
   std::string optimizer = "lm";
   std::string search = "kdtree";
+  std::string coarse = "none";
+  std::string coarse_solver = "clique";
+  double coarse_voxel = 0.5;
+  double coarse_noise = 0.0;  // 0: one coarse voxel
+  std::uint64_t seed = 1;
   registration::RegistrationOptions options;
   bool quiet = false;
 };
@@ -61,17 +67,58 @@ int run_register(RegisterArgs& a) {
   if (const std::string why = a.options.validate(); !why.empty()) {
     throw std::invalid_argument("options: " + why);
   }
+  if (a.coarse != "none" && a.coarse != "fpfh") {
+    throw std::invalid_argument("--coarse: unknown method '" + a.coarse + "' (expected fpfh or none)");
+  }
+  const bool with_coarse = a.coarse == "fpfh";
+  registration::CoarseOptions coarse_options = registration::CoarseOptions::for_voxel(a.coarse_voxel);
+  if (with_coarse) {
+    if (!a.init.empty()) throw std::invalid_argument("--init and --coarse fpfh exclude each other");
+    try {
+      coarse_options.solver.solver = registration::parse_coarse_solver(a.coarse_solver);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("--coarse-solver: ") + e.what());
+    }
+    if (a.coarse_noise > 0.0) coarse_options.solver.noise_bound = a.coarse_noise;
+    coarse_options.solver.seed = a.seed;
+    coarse_options.threads = a.options.threads;
+    if (const std::string why = coarse_options.validate(); !why.empty()) {
+      throw std::invalid_argument("coarse options: " + why);
+    }
+  }
 
   const Eigen::Isometry3d init = a.init.empty() ? Eigen::Isometry3d::Identity() : io::read_transform_text(a.init);
   const io::PointCloud source = load_cloud(a.source, "source");
   const io::PointCloud target = load_cloud(a.target, "target");
 
-  const registration::RegistrationResult result = registration::register_clouds(source, target, init, a.options);
+  registration::RegistrationResult result;
+  nlohmann::json coarse_j;
+  if (with_coarse) {
+    registration::CoarseToFineResult ctf = registration::coarse_to_fine(source, target, coarse_options, a.options);
+    if (!ctf.coarse.valid) {
+      // Reported as a failure, never replaced by an identity start: the JSON records the coarse
+      // stage and the error, no fine result and no aligned cloud are written.
+      nlohmann::json j;
+      j["coarse"] = pipeline::coarse_json(ctf.coarse, coarse_options);
+      j["error"] = "coarse registration failed: " + ctf.coarse.message;
+      j["source"] = a.source;
+      j["target"] = a.target;
+      pipeline::write_json_file(a.out, j);
+      std::cerr << "error: coarse registration failed: " << ctf.coarse.brief_report() << "\n";
+      return 3;
+    }
+    if (!a.quiet) std::cout << "georeg register coarse: " << ctf.coarse.brief_report() << "\n";
+    coarse_j = pipeline::coarse_json(ctf.coarse, coarse_options);
+    result = std::move(ctf.fine);
+  } else {
+    result = registration::register_clouds(source, target, init, a.options);
+  }
 
   // Everything that can fail is done before the first output is committed.
   nlohmann::json j = pipeline::registration_json(result, a.options);
   j["source"] = a.source;
   j["target"] = a.target;
+  if (with_coarse) j["coarse"] = coarse_j;
   std::unique_ptr<io::PointCloud> aligned;
   if (!a.aligned.empty()) {
     aligned = std::make_unique<io::PointCloud>(source);
@@ -104,7 +151,9 @@ int run_register(RegisterArgs& a) {
 
 void add_register_command(CLI::App& app, Command& run) {
   auto args = std::make_shared<RegisterArgs>();
-  CLI::App* cmd = app.add_subcommand("register", "Pairwise fine registration of a source onto a target cloud");
+  CLI::App* cmd = app.add_subcommand(
+      "register",
+      "Pairwise registration of a source onto a target cloud (exit 3: the coarse stage failed, see result.json)");
   auto& o = args->options;
   cmd->add_option("--source", args->source, "Source cloud (moved onto the target): .pcd .ply .bin .3d .xyz .csv")->required();
   cmd->add_option("--target", args->target, "Target cloud (fixed)")->required();
@@ -124,6 +173,11 @@ void add_register_command(CLI::App& app, Command& run) {
   cmd->add_option("--init", args->init, "Initial T_target_source: 4x4 text matrix, row-major");
   cmd->add_option("--threads", o.threads, "Worker threads (results identical for any count)")->capture_default_str();
   cmd->add_option("--aligned", args->aligned, "Write the source transformed by the result (format by extension)");
+  cmd->add_option("--coarse", args->coarse, "Coarse stage before the fine one, from any start: fpfh | none")->capture_default_str();
+  cmd->add_option("--coarse-solver", args->coarse_solver, "Coarse robust solver: clique (max clique + GNC-TLS) | ransac")->capture_default_str();
+  cmd->add_option("--coarse-voxel", args->coarse_voxel, "Coarse keypoint grid [m]; FPFH radii 2 and 5 voxels")->capture_default_str();
+  cmd->add_option("--coarse-noise", args->coarse_noise, "Coarse inlier bound [m], 0 = one coarse voxel")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of the coarse solver (RANSAC samples)")->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "No summary on stdout");
   cmd->callback([&run, args]() { run = [args]() { return run_register(*args); }; });
 }

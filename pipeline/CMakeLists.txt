@@ -1,4 +1,9 @@
 add_library(georeg_pipeline
+  scene.cpp
+  scene_primitives.cpp
+  simulate_scanner.cpp
+  simulate_scene.cpp
+  simulate_targets.cpp
   registration_report.cpp
   demo.cpp
   sensor_calibration.cpp

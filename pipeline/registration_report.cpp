@@ -61,6 +61,40 @@ nlohmann::json registration_json(const registration::RegistrationResult& r,
   return j;
 }
 
+nlohmann::json coarse_json(const registration::CoarseResult& r, const registration::CoarseOptions& o) {
+  nlohmann::json j;
+  j["method"] = r.method;
+  j["solver"] = registration::coarse_solver_name(r.solver);
+  j["correspondences"] = r.num_correspondences;
+  j["inliers"] = r.inliers.size();
+  j["inlier_ratio"] = r.inlier_ratio();
+  j["valid"] = r.valid;
+  j["message"] = r.message;
+  j["iterations"] = r.iterations;
+  if (r.solver == registration::CoarseSolver::MaxCliqueTls) {
+    j["clique_size"] = r.clique_size;
+    j["clique_exact"] = r.clique_exact;
+  }
+  j["time_ms"] = r.time_ms;
+  nlohmann::json timing = nlohmann::json::object();
+  for (const auto& [stage, ms] : r.timing_ms) timing[stage] = ms;
+  j["timing_ms"] = timing;
+  j["T_target_source"] = matrix_json(r.T_target_source.matrix());
+  j["options"] = {
+      {"voxel_size", o.voxel_size},
+      {"normal_radius", o.normal_radius},
+      {"feature_radius", o.feature_radius},
+      {"mutual", o.matching.mutual},
+      {"ratio", o.matching.ratio},
+      {"max_correspondences", o.max_correspondences},
+      {"noise_bound", o.solver.noise_bound},
+      {"min_inliers", o.solver.min_inliers},
+      {"seed", o.solver.seed},
+      {"threads", o.threads},
+  };
+  return j;
+}
+
 void write_json_file(const std::string& path, const nlohmann::json& j) {
   io::AtomicFile file(path);
   file.stream() << j.dump(2) << '\n';

@@ -4,7 +4,10 @@
 // inlier_rmse [m], num_inliers, final_cost, information (6x6, tangent [rotation, translation],
 // right perturbation in the local frame at "origin"), covariance (6x6, [rad^2, m^2]), sigma0,
 // degeneracy_ratio, degenerate, origin [m], timing_ms {stage: ms, ..., total}, and "options".
+// With a coarse stage (`--coarse fpfh`) the file also holds "coarse" (coarse_json), next to the
+// fine result; when the coarse stage failed, only "coarse" and "error" are written.
 
+#include "registration/coarse_registration.hpp"
 #include "registration/registration.hpp"
 
 #include <nlohmann/json.hpp>
@@ -15,6 +18,11 @@ namespace georeg::pipeline {
 
 nlohmann::json registration_json(const registration::RegistrationResult& result,
                                  const registration::RegistrationOptions& options);
+
+/// The coarse stage: method, solver, correspondences, inliers (count), inlier_ratio, valid, message,
+/// iterations, clique_size / clique_exact (clique solver), time_ms, timing_ms {stage: ms},
+/// T_target_source (4x4 row-major; for diagnosis only when valid is false), and its "options".
+nlohmann::json coarse_json(const registration::CoarseResult& result, const registration::CoarseOptions& options);
 
 /// Writes `j` pretty-printed through a temporary file (nothing is left behind on failure).
 void write_json_file(const std::string& path, const nlohmann::json& j);

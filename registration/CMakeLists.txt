@@ -1,10 +1,18 @@
 add_library(georeg_registration
+  coarse_registration.cpp
   covariance.cpp
+  feature_matching.cpp
+  fpfh.cpp
+  gnc_tls.cpp
   kdtree.cpp
+  max_clique.cpp
   ndt_map.cpp
   preprocess.cpp
+  ransac.cpp
   registration.cpp
   registration_result.cpp
+  rigid_fit.cpp
+  robust_global.cpp
   stability.cpp
   voxel_map.cpp
 )

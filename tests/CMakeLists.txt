@@ -27,6 +27,7 @@ endif()
 add_subdirectory(registration)
 add_subdirectory(trajectory)
 add_subdirectory(cli)
+add_subdirectory(pipeline)
 
 # libFuzzer targets for the io point-cloud readers: Clang only, off by default, not run in CI
 # (docs/fuzzing.md).

@@ -1,0 +1,466 @@
+// Coarse registration: FPFH, descriptor matching, maximum clique, GNC-TLS, RANSAC, and
+// coarse-to-fine from arbitrary starts on the real 3DMatch and HDL-32E pairs (issue 4).
+//
+// The real-data runs default to 20 seeded starts each; GEOREG_LONG_TESTS=1 runs the issue's 100.
+
+#include "io/matrix_text.hpp"
+#include "io/point_cloud_io.hpp"
+#include "registration/coarse_registration.hpp"
+#include "registration/gnc_tls.hpp"
+#include "registration/kdtree.hpp"
+#include "registration/max_clique.hpp"
+#include "registration/preprocess.hpp"
+#include "registration/registration.hpp"
+#include "registration/robust_global.hpp"
+#include "test_data.hpp"
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <random>
+
+using namespace georeg;
+using namespace georeg::registration;
+
+namespace {
+
+bool long_tests() {
+  const char* v = std::getenv("GEOREG_LONG_TESTS");
+  return v && std::string(v) == "1";
+}
+
+/// Rotation uniform on SO(3) (normalised 4-D Gaussian = uniform unit quaternion, Shoemake 1992)
+/// and a translation uniform in direction with length uniform in [0, max_m].
+Eigen::Isometry3d random_rigid_so3(std::mt19937& rng, double max_m) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Eigen::Quaterniond q(n(rng), n(rng), n(rng), n(rng));
+  q.normalize();
+  const Eigen::Vector3d dir = Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
+  Eigen::Isometry3d P = Eigen::Isometry3d::Identity();
+  P.linear() = q.toRotationMatrix();
+  P.translation() = dir * (u(rng) * max_m);
+  return P;
+}
+
+/// Yaw uniform in +-180 deg, roll and pitch uniform in +-tilt_deg, offset of length up to max_m.
+Eigen::Isometry3d random_vehicle_pose(std::mt19937& rng, double tilt_deg, double max_m) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::normal_distribution<double> n(0.0, 1.0);
+  const double d2r = M_PI / 180.0;
+  Eigen::Isometry3d P = Eigen::Isometry3d::Identity();
+  P.linear() = (Eigen::AngleAxisd(u(rng) * M_PI, Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(u(rng) * tilt_deg * d2r, Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(u(rng) * tilt_deg * d2r, Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  P.translation() = Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized() * (0.5 * (u(rng) + 1.0) * max_m);
+  return P;
+}
+
+io::PointCloud transformed(const io::PointCloud& c, const Eigen::Isometry3d& T) {
+  io::PointCloud out;
+  out.points.reserve(c.size());
+  for (const auto& p : c.points) out.points.push_back(T * p);
+  return out;
+}
+
+struct Pair {
+  io::PointCloud source, target;
+  Eigen::Isometry3d T_target_source;
+};
+
+const Pair& hdl32() {
+  static const Pair p = [] {
+    const std::string dir = test::data_path("pointclouds/hdl32_lidar_pair_koide/small_gicp/");
+    return Pair{io::read_point_cloud(dir + "source.ply"), io::read_point_cloud(dir + "target.ply"),
+                io::read_transform_text(dir + "T_target_source.txt")};
+  }();
+  return p;
+}
+
+const Pair& three_d_match() {
+  static const Pair p = [] {
+    const std::string dir = test::data_path("pointclouds/3dmatch_pair_geotransformer_demo/");
+    return Pair{io::read_point_cloud(dir + "src.ply"), io::read_point_cloud(dir + "ref.ply"),
+                io::read_transform_text(dir + "T_ref_src.txt")};
+  }();
+  return p;
+}
+
+CoarseOptions hdl_coarse_options() { return CoarseOptions::for_voxel(0.5); }
+
+RegistrationOptions hdl_fine_options() {
+  RegistrationOptions o;  // defaults: GICP, 0.25 m voxels, 1 m gate, 3-level pyramid
+  o.method = Method::GICP;
+  return o;
+}
+
+CoarseOptions tdm_coarse_options() { return CoarseOptions::for_voxel(0.05); }
+
+RegistrationOptions tdm_fine_options() {
+  RegistrationOptions o;  // as ThreeDMatch.GicpFromPerturbedGroundTruth in test_registration_real
+  o.method = Method::GICP;
+  o.voxel_size = 0.0125;
+  o.max_correspondence_distance = 0.03;
+  o.pyramid_levels = 3;
+  return o;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+struct Trials {
+  int runs = 0, coarse_valid = 0, coarse_ok = 0, ok = 0;
+  std::vector<double> coarse_ms, fine_ms;
+};
+
+/// Moves the source by P (and its viewpoint with it), runs coarse then fine, and counts the runs
+/// that end within the tolerances of the reference. Errors are measured in the frames the
+/// reference was given in (estimate * P against T_ref): measured in the moved frame, whose origin
+/// lies up to 10 m from the data, a rotation error would count again as translation via the lever
+/// arm (0.68 deg, the GICP optimum's offset from this pair's reference, is 12 cm at 10 m).
+template <typename Perturb>
+Trials run_trials(const Pair& p, int runs, unsigned seed, const Perturb& perturb, CoarseOptions co,
+                  const RegistrationOptions& fo, double coarse_deg, double coarse_m, double deg, double m) {
+  std::mt19937 rng(seed);
+  Trials t;
+  t.runs = runs;
+  const Eigen::Vector3d viewpoint = co.source_viewpoint;
+  for (int k = 0; k < runs; ++k) {
+    const Eigen::Isometry3d P = perturb(rng);
+    const io::PointCloud moved = transformed(p.source, P);
+    co.source_viewpoint = P * viewpoint;
+    const auto t0 = std::chrono::steady_clock::now();
+    const CoarseToFineResult res = coarse_to_fine(moved, p.target, co, fo);
+    const double total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const CoarseResult& c = res.coarse;
+    const RegistrationResult& r = res.fine;
+    t.coarse_ms.push_back(c.time_ms);
+    const test::PoseError ec = test::pose_error(c.T_target_source * P, p.T_target_source);
+    t.coarse_valid += c.valid;
+    t.coarse_ok += c.valid && ec.rotation_deg < coarse_deg && ec.translation_m < coarse_m;
+    if (!c.valid) continue;  // a failed coarse stage is a failed run, never an identity start
+    t.fine_ms.push_back(total_ms - c.time_ms);
+    const test::PoseError e = test::pose_error(r.T_target_source * P, p.T_target_source);
+    const bool ok = e.rotation_deg < deg && e.translation_m < m;
+    t.ok += ok;
+    if (!ok) {
+      std::printf("  run %d: coarse %.2f deg / %.3f m (%zu inliers), fine %.2f deg / %.3f m (%s)\n", k,
+                  ec.rotation_deg, ec.translation_m, c.inliers.size(), e.rotation_deg, e.translation_m, r.message.c_str());
+    }
+  }
+  return t;
+}
+
+void record(const std::string& prefix, const Trials& t) {
+  ::testing::Test::RecordProperty(prefix + "_success", std::to_string(t.ok) + "/" + std::to_string(t.runs));
+  ::testing::Test::RecordProperty(prefix + "_coarse_valid", std::to_string(t.coarse_valid) + "/" + std::to_string(t.runs));
+  ::testing::Test::RecordProperty(prefix + "_coarse_within_basin", std::to_string(t.coarse_ok) + "/" + std::to_string(t.runs));
+  ::testing::Test::RecordProperty(prefix + "_median_coarse_ms", std::to_string(median(t.coarse_ms)));
+  ::testing::Test::RecordProperty(prefix + "_median_fine_ms", std::to_string(median(t.fine_ms)));
+  std::printf("%s: %d/%d within tolerance, coarse valid %d, coarse in basin %d, median coarse %.1f ms, fine %.1f ms\n",
+              prefix.c_str(), t.ok, t.runs, t.coarse_valid, t.coarse_ok, median(t.coarse_ms), median(t.fine_ms));
+}
+
+std::vector<Eigen::Vector3d> downsampled(const io::PointCloud& c, double voxel) {
+  return voxel_downsample(c, voxel).points;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Units
+
+TEST(Fpfh, InvariantUnderRigidMotion) {
+  const std::vector<Eigen::Vector3d> pts = downsampled(three_d_match().source, 0.05);
+  std::mt19937 rng(11);
+  const Eigen::Isometry3d P = random_rigid_so3(rng, 3.0);
+  std::vector<Eigen::Vector3d> moved(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) moved[i] = P * pts[i];
+
+  NormalOptions no;
+  no.radius = 0.1;
+  FpfhOptions fo;
+  fo.radius = 0.25;
+  const KdTree t0(pts), t1(moved);
+  const auto f0 = compute_fpfh(t0, estimate_normals(t0, no), fo);
+  no.viewpoint = P * no.viewpoint;
+  const auto f1 = compute_fpfh(t1, estimate_normals(t1, no), fo);
+  ASSERT_EQ(f0.size(), f1.size());
+  std::size_t close = 0, nonempty = 0;
+  std::vector<double> diffs;
+  for (std::size_t i = 0; i < f0.size(); ++i) {
+    nonempty += !is_empty_descriptor(f0[i]);
+    double d = 0.0, nrm = 0.0;
+    for (int b = 0; b < kFpfhDim; ++b) {
+      d += (f0[i][b] - f1[i][b]) * (f0[i][b] - f1[i][b]);
+      nrm += f0[i][b] * f0[i][b];
+    }
+    const double rel = std::sqrt(d) / std::max(std::sqrt(nrm), 1e-12);
+    diffs.push_back(rel);
+    close += rel <= 1e-2;
+  }
+  RecordProperty("points", std::to_string(f0.size()));
+  RecordProperty("median_relative_difference", std::to_string(median(diffs)));
+  RecordProperty("fraction_within_1_percent", std::to_string(double(close) / f0.size()));
+  // Not bit-identical: rounding moves the odd pair feature (of the ~6000 behind each FPFH) across
+  // a bin edge, or flips a normal seen edge-on; each such flip changes a descriptor by ~1e-4
+  // relative. Descriptors of different points differ by ~0.3 relative.
+  EXPECT_GT(nonempty, f0.size() * 95 / 100);
+  EXPECT_GT(close, f0.size() * 97 / 100);
+  EXPECT_LT(median(diffs), 1e-3);
+  // Each 11-bin block sums to 200 (own SPFH 100 + weighted neighbours 100).
+  for (std::size_t i = 0; i < f0.size(); i += 97) {
+    if (is_empty_descriptor(f0[i])) continue;
+    for (int blk = 0; blk < 3; ++blk) {
+      double s = 0.0;
+      for (int b = 0; b < kFpfhBins; ++b) s += f0[i][blk * kFpfhBins + b];
+      EXPECT_NEAR(s, 200.0, 1e-3);
+    }
+  }
+}
+
+TEST(Fpfh, SameForAnyThreadCount) {
+  const std::vector<Eigen::Vector3d> pts = downsampled(hdl32().target, 0.5);
+  const KdTree tree(pts);
+  NormalOptions no;
+  FpfhOptions fo;
+  const auto n1 = estimate_normals(tree, no);
+  const auto f1 = compute_fpfh(tree, n1, fo);
+  no.threads = fo.threads = 2;
+  const auto n2 = estimate_normals(tree, no);
+  const auto f2 = compute_fpfh(tree, n2, fo);
+  EXPECT_TRUE(n1 == n2);
+  EXPECT_TRUE(f1 == f2);
+}
+
+TEST(FeatureMatching, MutualNearestNeighboursOfPermutedDescriptors) {
+  // Target = source descriptors in shuffled order: every non-empty descriptor matches its twin.
+  const std::vector<Eigen::Vector3d> pts = downsampled(hdl32().target, 0.5);
+  const KdTree tree(pts);
+  const auto src = compute_fpfh(tree, estimate_normals(tree, {}), {});
+  std::vector<std::uint32_t> perm(src.size());
+  std::iota(perm.begin(), perm.end(), 0u);
+  std::shuffle(perm.begin(), perm.end(), std::mt19937(3));
+  std::vector<FpfhDescriptor> tgt(src.size());
+  for (std::size_t i = 0; i < src.size(); ++i) tgt[perm[i]] = src[i];
+  const auto m = match_features(src, tgt);
+  std::size_t twin = 0, exact = 0;
+  for (const auto& c : m) {
+    twin += perm[c.source] == c.target;
+    exact += c.distance == 0.0f;  // the twin, or another point with the identical descriptor
+  }
+  EXPECT_GT(m.size(), src.size() * 9 / 10);  // identical descriptors make a few pairs non-mutual
+  EXPECT_EQ(exact, m.size());
+  EXPECT_GE(twin + 5, m.size());
+}
+
+TEST(MaxClique, CoreNumbersOfASmallGraph) {
+  // A 4-clique {0,1,2,3}, a triangle {3,4,5} sharing vertex 3, and a pendant vertex 6 on 5.
+  const Graph g = Graph::from_edges(7, {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}, {3, 4}, {4, 5}, {5, 3}, {5, 6}, {6, 5}});
+  std::vector<std::uint32_t> core, order;
+  core_decomposition(g, core, order);
+  EXPECT_EQ(core, (std::vector<std::uint32_t>{3, 3, 3, 3, 2, 2, 1}));
+  const MaxCliqueResult r = maximum_clique(g);
+  EXPECT_TRUE(r.exact);
+  EXPECT_EQ(r.clique, (std::vector<std::uint32_t>{0, 1, 2, 3}));
+}
+
+TEST(MaxClique, MatchesBruteForceOnRandomGraphs) {
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 30; ++trial) {
+    const std::uint32_t n = 16;
+    const double density = 0.2 + 0.05 * (trial % 12);
+    std::bernoulli_distribution edge(density);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+    std::vector<std::uint32_t> adj(n, 0);  // bit masks
+    for (std::uint32_t u = 0; u < n; ++u)
+      for (std::uint32_t v = u + 1; v < n; ++v)
+        if (edge(rng)) {
+          edges.emplace_back(u, v);
+          adj[u] |= 1u << v;
+          adj[v] |= 1u << u;
+        }
+    std::size_t best = 0;
+    for (std::uint32_t s = 1; s < (1u << n); ++s) {
+      bool clique = true;
+      for (std::uint32_t v = 0; v < n && clique; ++v)
+        if (s >> v & 1u) clique = ((s & ~(1u << v)) & ~adj[v]) == 0;
+      if (clique) best = std::max<std::size_t>(best, __builtin_popcount(s));
+    }
+    const Graph g = Graph::from_edges(n, edges);
+    const MaxCliqueResult r = maximum_clique(g);
+    ASSERT_TRUE(r.exact);
+    EXPECT_EQ(r.clique.size(), best) << "trial " << trial;
+    for (std::size_t x = 0; x < r.clique.size(); ++x)
+      for (std::size_t y = x + 1; y < r.clique.size(); ++y) EXPECT_TRUE(g.has_edge(r.clique[x], r.clique[y]));
+  }
+}
+
+namespace {
+// n correspondences of which the first (1 - outlier_fraction) n follow T with noise `sigma`; the
+// rest are random points in a 20 m cube.
+void synthetic_correspondences(std::mt19937& rng, std::size_t n, double outlier_fraction, double sigma,
+                               const Eigen::Isometry3d& T, std::vector<Eigen::Vector3d>& a,
+                               std::vector<Eigen::Vector3d>& b) {
+  std::uniform_real_distribution<double> u(-10.0, 10.0);
+  std::normal_distribution<double> noise(0.0, sigma);
+  a.resize(n);
+  b.resize(n);
+  const std::size_t inliers = static_cast<std::size_t>(std::round(n * (1.0 - outlier_fraction)));
+  for (std::size_t i = 0; i < n; ++i) {
+    a[i] = Eigen::Vector3d(u(rng), u(rng), u(rng));
+    b[i] = i < inliers ? Eigen::Vector3d(T * a[i] + Eigen::Vector3d(noise(rng), noise(rng), noise(rng)))
+                       : Eigen::Vector3d(u(rng), u(rng), u(rng));
+  }
+}
+}  // namespace
+
+TEST(GncTls, RecoversTheTransformWithHalfOutliers) {
+  std::mt19937 rng(17);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::Isometry3d T = random_rigid_so3(rng, 5.0);
+    std::vector<Eigen::Vector3d> a, b;
+    synthetic_correspondences(rng, 200, 0.5, 0.0, T, a, b);  // noise-free: recovery must be exact
+    GncOptions o;
+    o.noise_bound = 0.05;
+    Eigen::Isometry3d est;
+    const GncResult r = gnc_tls_rigid(a, b, o, est);
+    const test::PoseError e = test::pose_error(est, T);
+    EXPECT_LT(e.rotation_deg, 1e-6) << "trial " << trial;
+    EXPECT_LT(e.translation_m, 1e-8) << "trial " << trial;
+    std::size_t in = 0;
+    for (std::size_t i = 0; i < 100; ++i) in += r.weights[i] == 1.0;
+    EXPECT_EQ(in, 100u);
+    EXPECT_TRUE(r.converged);
+  }
+}
+
+class SolverOnSynthetic : public ::testing::TestWithParam<CoarseSolver> {};
+
+TEST_P(SolverOnSynthetic, RecoversTheTransformWithNinetyPercentOutliers) {
+  std::mt19937 rng(23);
+  for (int trial = 0; trial < 5; ++trial) {
+    const Eigen::Isometry3d T = random_rigid_so3(rng, 5.0);
+    std::vector<Eigen::Vector3d> a, b;
+    synthetic_correspondences(rng, 500, 0.9, 0.01, T, a, b);
+    RobustSolverOptions o;
+    o.solver = GetParam();
+    o.noise_bound = 0.05;
+    o.seed = 100 + trial;
+    const CoarseResult r = solve(a, b, o);
+    const test::PoseError e = test::pose_error(r.T_target_source, T);
+    EXPECT_TRUE(r.valid) << r.brief_report();
+    EXPECT_LT(e.rotation_deg, 0.2) << "trial " << trial;
+    EXPECT_LT(e.translation_m, 0.02) << "trial " << trial;
+    std::size_t true_in = 0;
+    for (std::uint32_t i : r.inliers) true_in += i < 50;
+    EXPECT_GE(true_in, 48u);
+    EXPECT_LE(r.inliers.size(), true_in + 2);
+    // Reproducible for a seed, and the same for any thread count.
+    o.threads = 2;
+    const CoarseResult r2 = solve(a, b, o);
+    EXPECT_EQ(r2.T_target_source.matrix(), r.T_target_source.matrix());
+    EXPECT_EQ(r2.inliers, r.inliers);
+  }
+}
+
+TEST_P(SolverOnSynthetic, OnlyOutliersAreReportedInvalid) {
+  std::mt19937 rng(29);
+  std::vector<Eigen::Vector3d> a, b;
+  synthetic_correspondences(rng, 300, 1.0, 0.0, Eigen::Isometry3d::Identity(), a, b);
+  RobustSolverOptions o;
+  o.solver = GetParam();
+  o.noise_bound = 0.05;
+  o.ransac_max_iterations = 20000;
+  const CoarseResult r = solve(a, b, o);
+  EXPECT_FALSE(r.valid) << r.brief_report();
+  EXPECT_FALSE(r.message.empty());
+}
+
+TEST(MaxCliqueTls, TooManyCorrespondencesAreRefusedWithAReason) {
+  std::mt19937 rng(31);
+  std::vector<Eigen::Vector3d> a, b;
+  synthetic_correspondences(rng, 200, 0.5, 0.0, Eigen::Isometry3d::Identity(), a, b);
+  RobustSolverOptions o;
+  o.noise_bound = 0.05;
+  o.clique_max_correspondences = 100;
+  const CoarseResult r = solve(a, b, o);
+  EXPECT_FALSE(r.valid);
+  EXPECT_NE(r.message.find("clique_max_correspondences"), std::string::npos) << r.message;
+}
+
+INSTANTIATE_TEST_SUITE_P(Solvers, SolverOnSynthetic, ::testing::Values(CoarseSolver::MaxCliqueTls, CoarseSolver::Ransac),
+                         [](const auto& info) { return std::string(coarse_solver_name(info.param)); });
+
+// ---------------------------------------------------------------------------------------------
+// Real data, coarse + fine from arbitrary starts
+
+class CoarseToFine : public ::testing::TestWithParam<CoarseSolver> {};
+
+TEST_P(CoarseToFine, ThreeDMatchFromUniformRotations) {
+  const int runs = long_tests() ? 100 : 20;
+  CoarseOptions co = tdm_coarse_options();
+  co.solver.solver = GetParam();
+  const Trials t = run_trials(three_d_match(), runs, 2024, [](std::mt19937& rng) { return random_rigid_so3(rng, 3.0); },
+                              co, tdm_fine_options(), 15.0, 0.3, 5.0, 0.15);
+  record(std::string("3dmatch_") + coarse_solver_name(GetParam()), t);
+  EXPECT_GE(t.ok, (95 * runs + 99) / 100);
+}
+
+TEST_P(CoarseToFine, Hdl32FromAnyYawTiltAndOffset) {
+  const int runs = long_tests() ? 100 : 20;
+  CoarseOptions co = hdl_coarse_options();
+  co.solver.solver = GetParam();
+  const Trials t = run_trials(hdl32(), runs, 4242, [](std::mt19937& rng) { return random_vehicle_pose(rng, 10.0, 10.0); },
+                              co, hdl_fine_options(), 10.0, 1.0, 1.0, 0.05);
+  record(std::string("hdl32_") + coarse_solver_name(GetParam()), t);
+  EXPECT_GE(t.ok, (99 * runs + 99) / 100);
+}
+
+INSTANTIATE_TEST_SUITE_P(Solvers, CoarseToFine, ::testing::Values(CoarseSolver::MaxCliqueTls, CoarseSolver::Ransac),
+                         [](const auto& info) { return std::string(coarse_solver_name(info.param)); });
+
+TEST(CoarseRegistration, SameResultForAnyThreadCountAndSeed) {
+  const Pair& p = hdl32();
+  for (CoarseSolver s : {CoarseSolver::MaxCliqueTls, CoarseSolver::Ransac}) {
+    CoarseOptions co = hdl_coarse_options();
+    co.solver.solver = s;
+    const CoarseResult r1 = coarse_register(p.source, p.target, co);
+    co.threads = 2;
+    const CoarseResult r2 = coarse_register(p.source, p.target, co);
+    EXPECT_EQ(r1.T_target_source.matrix(), r2.T_target_source.matrix()) << coarse_solver_name(s);
+    EXPECT_EQ(r1.inliers, r2.inliers) << coarse_solver_name(s);
+  }
+}
+
+TEST(CoarseRegistration, UtmScaleCoordinatesGiveTheSameRelativeTransform) {
+  const Pair& p = hdl32();
+  const Eigen::Vector3d offset(500000.0, 5400000.0, 300.0);
+  Eigen::Isometry3d shift = Eigen::Isometry3d::Identity();
+  shift.translation() = offset;
+  CoarseOptions co = hdl_coarse_options();
+  const CoarseResult local = coarse_register(p.source, p.target, co);
+  co.source_viewpoint = co.target_viewpoint = offset;
+  const CoarseResult utm = coarse_register(transformed(p.source, shift), transformed(p.target, shift), co);
+  ASSERT_TRUE(local.valid && utm.valid);
+  const test::PoseError e = test::pose_error(shift.inverse() * utm.T_target_source * shift, local.T_target_source);
+  EXPECT_LT(e.rotation_deg, 0.01);
+  EXPECT_LT(e.translation_m, 0.01);
+}
+
+TEST(CoarseRegistration, UnrelatedCloudsAreReportedInvalid) {
+  // The bunny against a street scan: no rigid motion explains the matches.
+  const io::PointCloud bunny = io::read_point_cloud(test::data_path("pointclouds/stanford_bunny_scans/bun000.ply"));
+  io::PointCloud big = bunny;
+  for (auto& q : big.points) q *= 100.0;  // street-sized bunny, so the voxel grid suits both
+  const CoarseResult r = coarse_register(big, hdl32().target, hdl_coarse_options());
+  EXPECT_FALSE(r.valid) << r.brief_report();
+  EXPECT_FALSE(r.message.empty());
+}
