@@ -172,6 +172,23 @@ TrajectoryConfig load_trajectory_config(const std::string& yaml_path, const std:
 
   const Reader r(yaml_path);
   r.keys(root, "", {"model", "data_root", "time_scale", "imu", "odometer", "gnss", "tests"});
+  // Every key is checked before any stream is read: a typo fails fast, naming the key.
+  const YAML::Node imu = root["imu"];
+  if (!imu) r.fail(root, "imu", "missing (required stream)");
+  r.keys(imu, "imu", {"file", "columns", "axes", "gyro_noise_rad_per_sqrt_s", "accel_noise_mps2_per_sqrt_hz",
+                      "gyro_bias_walk_rad_per_s_sqrt_s", "accel_bias_walk_mps2_sqrt_s", "gyro_bias_sigma_rad_per_s",
+                      "accel_bias_sigma_mps2"});
+  if (const YAML::Node odo = root["odometer"]) {
+    r.keys(odo, "odometer", {"file", "columns", "stream", "sigma_mps", "scale_sigma", "interval_s", "nhc_sigma_mps",
+                             "mount_sigma_rad", "zupt_sigma_mps", "use_nhc", "use_zupt"});
+  }
+  const YAML::Node gnss = root["gnss"];
+  if (!gnss) r.fail(root, "gnss", "missing (required stream)");
+  r.keys(gnss, "gnss", {"file", "columns", "sigma_m", "lever_arm_m", "lever_arm_sigma_m", "latency_s", "latency_sigma_s",
+                        "outage_s"});
+  if (const YAML::Node t = root["tests"]) {
+    r.keys(t, "tests", {"alpha_global", "alpha_local", "power", "snooping", "system_noise_inflation"});
+  }
   TrajectoryConfig c;
   c.path = yaml_path;
   c.model = r.text(root, "", "model", false, "ins");
@@ -189,11 +206,6 @@ TrajectoryConfig load_trajectory_config(const std::string& yaml_path, const std:
   };
   tj::InsOptions& o = c.options;
 
-  const YAML::Node imu = root["imu"];
-  if (!imu) r.fail(root, "imu", "missing (required stream)");
-  r.keys(imu, "imu", {"file", "columns", "axes", "gyro_noise_rad_per_sqrt_s", "accel_noise_mps2_per_sqrt_hz",
-                      "gyro_bias_walk_rad_per_s_sqrt_s", "accel_bias_walk_mps2_sqrt_s", "gyro_bias_sigma_rad_per_s",
-                      "accel_bias_sigma_mps2"});
   const ImuAxes axes = [&] {
     try {
       return parse_imu_axes(r.text(imu, "imu", "axes", true));
@@ -214,8 +226,6 @@ TrajectoryConfig load_trajectory_config(const std::string& yaml_path, const std:
 
   tj::ScalarSeries odometer;
   if (const YAML::Node odo = root["odometer"]) {
-    r.keys(odo, "odometer", {"file", "columns", "stream", "sigma_mps", "scale_sigma", "interval_s", "nhc_sigma_mps",
-                             "mount_sigma_rad", "zupt_sigma_mps", "use_nhc", "use_zupt"});
     odometer = read_scalar_stream(data_file(odo, "odometer"), map_file(odo, "odometer"),
                                   r.text(odo, "odometer", "stream", false, "odo_speed"));
     for (std::size_t i = 0; i < odometer.size(); ++i) c.inputs.odometer.push_back({odometer.t_s[i], odometer.values[i](0)});
@@ -233,10 +243,6 @@ TrajectoryConfig load_trajectory_config(const std::string& yaml_path, const std:
   }
   c.odometer_samples = c.inputs.odometer.size();
 
-  const YAML::Node gnss = root["gnss"];
-  if (!gnss) r.fail(root, "gnss", "missing (required stream)");
-  r.keys(gnss, "gnss", {"file", "columns", "sigma_m", "lever_arm_m", "lever_arm_sigma_m", "latency_s", "latency_sigma_s",
-                        "outage_s"});
   const std::string latency = r.text(gnss, "gnss", "latency_s", false, "0");
   const GnssStream fixes = read_gnss_stream(data_file(gnss, "gnss"), map_file(gnss, "gnss"), latency == "auto");
   if (fixes.t_s.empty()) r.fail(gnss, "gnss.file", "no fixes");
@@ -271,7 +277,6 @@ TrajectoryConfig load_trajectory_config(const std::string& yaml_path, const std:
   }
 
   if (const YAML::Node t = root["tests"]) {
-    r.keys(t, "tests", {"alpha_global", "alpha_local", "power", "snooping", "system_noise_inflation"});
     o.tests.alpha_global = r.number(t, "tests", "alpha_global", o.tests.alpha_global);
     o.tests.alpha_local = r.number(t, "tests", "alpha_local", o.tests.alpha_local);
     o.tests.power = r.number(t, "tests", "power", o.tests.power);

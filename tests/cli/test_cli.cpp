@@ -496,3 +496,37 @@ TEST_F(Cli, TrajectoryEvaluateBadInput) {
   expect_error(run("trajectory evaluate --est " + ref + " --ref " + ref + " --time-offset 100 --out " + path("m.json")),
                {"no estimate epoch"});
 }
+
+TEST_F(Cli, TrajectoryFromTheComma2k19ConfigThenEvaluate) {
+  const std::string config = std::string(GEOREG_SOURCE_DIR) + "/examples/comma2k19.yaml";
+  const CliRun r = run("trajectory --config " + config + " --out " + path("traj.csv") + " --smooth --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("gnss_position"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("latency"), std::string::npos) << r.out;
+  const std::string log = slurp(path("traj.tests.csv"));
+  EXPECT_GT(std::count(log.begin(), log.end(), '\n'), 1000);  // one row per update, header first
+  const CliRun e = run("trajectory evaluate --est " + path("traj.csv") + " --ref " + data_path(kComma + "reference_pose.csv") +
+                       " --ref-format comma2k19 --out " + path("metrics.json"));
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  std::ifstream in(path("metrics.json"));
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_LE(j["ate_h_rms_m"].get<double>(), 0.5);
+  EXPECT_LE(j["max_h_error_m"].get<double>(), 1.0);
+  EXPECT_LE(j["heading_rms_deg"].get<double>(), 1.3);
+}
+
+TEST_F(Cli, TrajectoryBadConfigurationNamesTheKey) {
+  const std::string config = std::string(GEOREG_SOURCE_DIR) + "/examples/comma2k19.yaml";
+  expect_error(run("trajectory --config " + config + " --out " + path("t.csv") + " --set gnss.lever_arm_sigmaa=1"),
+               {"comma2k19.yaml", "gnss.lever_arm_sigmaa", "unknown key"});
+  expect_error(run("trajectory --config " + config + " --out " + path("t.csv") + " --set lidar.file=x.csv"),
+               {"'lidar'", "unknown key"});
+  expect_error(run("trajectory --config " + config + " --out " + path("t.csv") + " --set gnss.sigma_m=[1,1]"),
+               {"gnss.sigma_m", "three numbers"});
+  InputDir in("cfg");
+  std::string text = slurp(config);
+  text.erase(text.find("  lever_arm_m:"), text.find('\n', text.find("  lever_arm_m:")) - text.find("  lever_arm_m:") + 1);
+  const std::string no_lever = in.write("no_lever.yaml", text);
+  fs::copy(std::string(GEOREG_SOURCE_DIR) + "/examples", in.dir, fs::copy_options::skip_existing | fs::copy_options::recursive);
+  expect_error(run("trajectory --config " + no_lever + " --out " + path("t.csv")), {"gnss.lever_arm_m", "missing"});
+}
