@@ -25,7 +25,8 @@ test: build
 
 bench: bench-deps configure
 	@cmake -S . -B $(BUILD_DIR) > /dev/null  # re-run so a freshly installed PCL / Open3D is found
-	@cmake --build $(BUILD_DIR) -j $(JOBS) --target georeg_bench
+	@cmake --build $(BUILD_DIR) -j $(JOBS) --target georeg_bench georeg_bench_trajectory
+	@$(BUILD_DIR)/bench/georeg_bench_trajectory
 	@$(BUILD_DIR)/bench/georeg_bench --data $(GEOREG_DATA)
 
 demo: build

@@ -3,6 +3,10 @@
 # with --target georeg_bench. PCL and Open3D each stay in one .cpp, so only that file sees them.
 # PCL's features component pulls in 2d, whose optional VTK dependency drags in Debian's VTK config,
 # which fails here on a missing MPI::MPI_C target; none of the classes used here needs VTK.
+# georeg_bench_trajectory needs no peer library, so it is configured before the PCL check.
+add_executable(georeg_bench_trajectory EXCLUDE_FROM_ALL bench_trajectory.cpp)
+target_link_libraries(georeg_bench_trajectory PRIVATE georeg::trajectory)
+
 set(CMAKE_DISABLE_FIND_PACKAGE_VTK ON)
 find_package(PCL 1.13 QUIET COMPONENTS common kdtree search filters features registration)
 find_package(Open3D QUIET)  # Debian's config exports the imported target Open3D::Open3D

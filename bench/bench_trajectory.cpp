@@ -1,0 +1,51 @@
+// georeg_bench_trajectory: the 3-D INS filter and its smoother on one hour of simulated data
+// (200 Hz consumer-grade IMU, 10 Hz odometer, 1 Hz GNSS; trajectory/simulate.hpp), on one core.
+// Issue 6 asks <= 5 s for the filter and <= 10 s with the smoother. There is no open peer with
+// the same inputs to run beside it here (KF-GINS is GNSS/INS only and not packaged in Debian), so
+// the figures are absolute, with the sample rate they correspond to.
+
+#include "trajectory/ins_filter.hpp"
+#include "trajectory/ins_smoother.hpp"
+#include "trajectory/simulate.hpp"
+
+#include <chrono>
+#include <cstdio>
+
+using namespace georeg::trajectory;
+
+int main() {
+  SimulationOptions sim;
+  sim.path.shape = PathShape::UrbanGrid;
+  sim.path.duration_s = 3600.0;
+  sim.imu.grade = ImuGrade::consumer();
+  sim.imu.grade.gyro.scale_sigma = sim.imu.grade.accel.scale_sigma = 0.0;
+  sim.imu.grade.gyro.misalignment_sigma = sim.imu.grade.accel.misalignment_sigma = 0.0;
+  const auto t_sim = std::chrono::steady_clock::now();
+  const SimulatedDrive d = simulate_drive(sim);
+  const double sim_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_sim).count();
+
+  InsInputs in;
+  for (std::size_t i = 0; i < d.imu.gyro_radps.size(); ++i)
+    in.imu.push_back({d.imu.gyro_radps.t_s[i], d.imu.gyro_radps.values[i], d.imu.accel_mps2.values[i]});
+  for (std::size_t i = 0; i < d.odometer.speed_mps.size(); ++i)
+    in.odometer.push_back({d.odometer.speed_mps.t_s[i], d.odometer.speed_mps.values[i](0)});
+  const Eigen::Vector3d sigma(d.gnss.sigma_h_m, d.gnss.sigma_h_m, d.gnss.sigma_v_m);
+  for (std::size_t i = 0; i < d.gnss.antenna_t.size(); ++i) in.gnss.push_back({d.gnss.antenna_t.t_s[i], d.gnss.antenna_t.values[i], sigma});
+  InsOptions o;
+  o.initial_lever_arm_sigma_m = 2.0;
+
+  const auto t0 = std::chrono::steady_clock::now();
+  InsSolution s = run_ins_filter(in, o, TangentFrame(sim.path.origin));
+  const auto t1 = std::chrono::steady_clock::now();
+  smooth_ins(s, o);
+  const auto t2 = std::chrono::steady_clock::now();
+  const double filter_s = std::chrono::duration<double>(t1 - t0).count();
+  const double smooth_s = std::chrono::duration<double>(t2 - t1).count();
+  std::printf("INS, 1 h simulated (%zu IMU, %zu odometer, %zu GNSS samples; simulation %.1f s):\n", in.imu.size(),
+              in.odometer.size(), in.gnss.size(), sim_s);
+  std::printf("  forward filter   %6.2f s  (%.0f IMU samples/s, %zu epochs, %zu updates)   limit 5 s\n", filter_s,
+              in.imu.size() / filter_s, s.epochs.size(), s.updates.size());
+  std::printf("  + RTS smoother   %6.2f s  (total %.2f s)                                  limit 10 s\n", smooth_s,
+              filter_s + smooth_s);
+  return 0;
+}
