@@ -9,7 +9,10 @@ set -euo pipefail
 PACKAGES=(
   build-essential cmake ccache pkg-config
   libeigen3-dev libnanoflann-dev libcli11-dev libgtest-dev nlohmann-json3-dev libgeographiclib-dev libyaml-cpp-dev
+  libceres-dev libopencv-core-dev libopencv-imgproc-dev libopencv-calib3d-dev
 )
+# OpenCV: only the three modules used (checkerboard targets); the libopencv-dev metapackage would
+# pull in every module (dnn, viz, ...). These ship no CMake config, so CMake finds them by path.
 for arg in "$@"; do
   case "$arg" in
     --bench) PACKAGES+=(libpcl-dev libopen3d-dev) ;;
