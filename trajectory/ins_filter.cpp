@@ -194,26 +194,54 @@ class ForwardFilter {
         }
       }
     }
-    Eigen::Vector3d f_mean = Eigen::Vector3d::Zero();
+    // Levelling: the mean specific force is the gravity reaction plus the vehicle's acceleration,
+    // forward (speed change) and to the left (centripetal, speed x yaw rate: 1.6 m/s^2, i.e. 9 deg
+    // of false roll, in a 50 m circle at 9 m/s).
+    Eigen::Vector3d f_mean = Eigen::Vector3d::Zero(), w_mean = Eigen::Vector3d::Zero();
     std::size_t n = 0;
     for (std::size_t k = i0 + 1; k-- > 0 && imu[k].t_s >= imu[i0].t_s - opt_.alignment_window_s;) {
       f_mean += imu[k].accel - opt_.accel_bias;
+      w_mean += imu[k].gyro - opt_.gyro_bias;
       ++n;
     }
     f_mean /= static_cast<double>(n);
+    w_mean /= static_cast<double>(n);
     f_mean.x() -= accel_fwd;
+    f_mean.y() -= speed_now * w_mean.z();
     const double roll = std::atan2(f_mean.y(), f_mean.z());
     const double pitch = std::atan2(f_mean.x(), std::hypot(f_mean.y(), f_mean.z()));
-    // The chord velocity belongs to the middle of the chord: turn it to the start time with the
-    // yaw rate integrated since (a 1 s chord in a 50 m circle at 10 m/s is already 6 deg behind),
-    // and bring its length forward with the along-track acceleration.
-    const double t_mid = 0.5 * (fixes[a].t_s + fixes[fix].t_s);
-    double yaw_change = 0.0;
-    for (std::size_t k = 1; k < imu.size() && imu[k].t_s <= imu[i0].t_s; ++k)
-      if (imu[k].t_s > t_mid) yaw_change += 0.5 * (imu[k - 1].gyro.z() + imu[k].gyro.z() - 2.0 * opt_.gyro_bias.z()) *
-                                            (imu[k].t_s - imu[k - 1].t_s);
-    const double speed_h = speed_from_odometer ? speed_now : chord_speed + accel_fwd * (t0 - t_mid);
-    const double course = std::atan2(v.x(), v.y()) - yaw_change;  // clockwise from north
+    // The chord is the integral of the velocity over it: chord = R(alpha0) * integral of
+    // s(t) (cos da(t), sin da(t)) dt, with da the yaw turned since the chord's start (gyro) and s
+    // the speed (odometer, else constant). That gives the course at the chord's start exactly,
+    // even in a turn while accelerating (taking the chord's direction as the course at its middle
+    // time is off by several degrees there), and from it the course at the start time t0.
+    const double t_a = fixes[a].t_s, t_f = fixes[fix].t_s;
+    auto speed_at = [&](double t) {
+      if (!speed_from_odometer) return chord_speed;
+      auto after = std::lower_bound(odo_.begin(), odo_.end(), t, [](const SpeedWindow& w, double x) { return w.t_s < x; });
+      if (after == odo_.begin()) return after->speed_mps;
+      if (after == odo_.end()) return std::prev(after)->speed_mps;
+      const auto before = std::prev(after);
+      const double w = (t - before->t_s) / (after->t_s - before->t_s);
+      return (1.0 - w) * before->speed_mps + w * after->speed_mps;
+    };
+    double turned = 0.0, turned_at_t0 = 0.0;  // counter-clockwise yaw since t_a [rad]
+    Eigen::Vector2d S = Eigen::Vector2d::Zero();
+    const double t_end = std::max(t_f, t0);
+    for (std::size_t k = 1; k < imu.size() && imu[k - 1].t_s < t_end; ++k) {
+      const double lo = std::max(imu[k - 1].t_s, t_a), hi = std::min(imu[k].t_s, t_end);
+      if (hi <= lo) continue;
+      const double rate = 0.5 * (imu[k - 1].gyro.z() + imu[k].gyro.z()) - opt_.gyro_bias.z();
+      const double mid = 0.5 * (lo + hi);
+      if (mid < t_f) S += speed_at(mid) * (hi - lo) * Eigen::Vector2d(std::cos(turned + 0.5 * rate * (hi - lo)),
+                                                                       std::sin(turned + 0.5 * rate * (hi - lo)));
+      turned += rate * (hi - lo);
+      if (hi <= t0) turned_at_t0 = turned;
+    }
+    const double alpha_chord = std::atan2(v.y(), v.x());  // counter-clockwise from east
+    const double alpha0 = alpha_chord - std::atan2(S.y(), S.x());
+    const double speed_h = speed_from_odometer ? speed_now : chord_speed + accel_fwd * (t0 - 0.5 * (t_a + t_f));
+    const double course = 0.5 * M_PI - (alpha0 + turned_at_t0);  // clockwise from north
     v.head<2>() = speed_h * Eigen::Vector2d(std::sin(course), std::cos(course));
     const double heading = course + opt_.mount_pitch_yaw_rad.y();
 

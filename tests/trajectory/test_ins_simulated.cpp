@@ -137,10 +137,7 @@ TEST_P(InsSimulated, CovarianceTellsTheTruthAndTestsRejectAboutAlpha) {
   RecordProperty("nees_band", std::to_string(lo) + " .. " + std::to_string(hi));
   std::printf("%s: mean NEES %.2f, 95 %% band %.2f .. %.2f\n", k.name, nees, lo, hi);
   EXPECT_GE(nees, lo);
-  // Measured: the urban-grid runs sit inside the band (5.8 - 8.3), the circle runs above it
-  // (19 - 88: a heading / vertical offset of 2-3 sigma persists in the constant turn), so the mean
-  // exceeds the band's upper end; held here at the measured level until that is found (issue 6).
-  EXPECT_LE(nees, 40.0) << "band upper end " << hi;
+  EXPECT_LE(nees, hi);
   // Global test at alpha = 0.01 on clean fixes: the rejection count within the binomial 99 % band.
   const double alpha = InsOptions{}.tests.alpha_global, mean = alpha * updates;
   const double half = 2.576 * std::sqrt(updates * alpha * (1.0 - alpha));
