@@ -1,9 +1,10 @@
 // `georeg trajectory --config traj.yaml --out traj.csv [--smooth] [--set key=value ...]`: the 3-D
-// INS/GNSS/odometer filter (and smoother) on the streams the YAML names, writing the trajectory
+// INS/GNSS/odometer filter or a planar model (and smoother) on the streams the YAML names, writing the trajectory
 // CSV, a per-update test log, and a summary. `georeg trajectory evaluate` is its subcommand
 // (apps/cmd_trajectory_evaluate.cpp).
 
 #include "apps/commands.hpp"
+#include "pipeline/planar_run.hpp"
 #include "pipeline/trajectory_config.hpp"
 #include "trajectory/ins_output.hpp"
 #include "trajectory/ins_smoother.hpp"
@@ -23,17 +24,49 @@ namespace {
 namespace tj = georeg::trajectory;
 
 struct TrajectoryArgs {
-  std::string config, out, tests_log, model = "ins";
+  std::string config, out, tests_log, model;  // model empty: the YAML's
   std::vector<std::string> overrides;
   bool smooth = false, quiet = false;
 };
+
+/// The trajectory in the format of the file name: georeg CSV (.csv) with velocities and sigmas,
+/// or poses only (.tum, .txt, .kitti).
+void write_solution(const std::string& path, const tj::NavigationSolution& solution) {
+  if (tj::trajectory_format_from_path(path) == tj::TrajectoryFormat::GeoregCsv)
+    tj::write_navigation_csv(path, solution);
+  else
+    tj::write_trajectory(path, tj::to_pose_trajectory(solution));
+}
+
+int run_planar_model(const TrajectoryArgs& a, const pipeline::TrajectoryConfig& c, const std::string& log) {
+  const pipeline::PlanarRun run = pipeline::run_planar(c, pipeline::planar_model_from_cli(c.model), a.smooth);
+  write_solution(a.out, run.solution);
+  pipeline::write_planar_test_log(log, run);
+  std::size_t updates = 0, failed = 0, excluded = 0, inflated = 0;
+  for (const auto& e : run.epochs) {
+    if (e.input_only) continue;
+    ++updates;
+    failed += !e.first_test.global_passed;
+    excluded += e.test.num_excluded;
+    inflated += e.q_inflation > 1.0;
+  }
+  std::printf("georeg trajectory: %zu epochs (%s, %s) from %zu IMU samples, %zu GNSS fixes, %zu odometer samples\n",
+              run.solution.epochs.size(), c.model.c_str(), a.smooth ? "smoothed" : "forward filter", c.imu_samples,
+              c.gnss_fixes, c.odometer_samples);
+  std::printf("  %zu updates, global test failed %zu, observations excluded %zu, process noise inflated %zu\n", updates,
+              failed, excluded, inflated);
+  std::printf("  wrote %s and %s\n", a.out.c_str(), log.c_str());
+  return 0;
+}
 
 int run_trajectory(const TrajectoryArgs& a) {
   if (a.config.empty()) throw std::invalid_argument("--config is required (or use `georeg trajectory evaluate`)");
   if (a.out.empty()) throw std::invalid_argument("--out is required");
   std::vector<std::string> overrides = a.overrides;
-  overrides.push_back("model=" + a.model);
+  if (!a.model.empty()) overrides.push_back("model=" + a.model);
   const pipeline::TrajectoryConfig c = pipeline::load_trajectory_config(a.config, overrides);
+  const std::string log = a.tests_log.empty() ? std::filesystem::path(a.out).replace_extension(".tests.csv").string() : a.tests_log;
+  if (c.model != "ins") return run_planar_model(a, c, log);
   const tj::TangentFrame frame(c.origin);
   tj::InsSolution s = tj::run_ins_filter(c.inputs, c.options, frame, [&](double f) {
     if (!a.quiet) std::fprintf(stderr, "\rforward filter %3.0f %%", 100.0 * f);
@@ -41,8 +74,7 @@ int run_trajectory(const TrajectoryArgs& a) {
   if (!a.quiet) std::fprintf(stderr, "\n");
   if (a.smooth) tj::smooth_ins(s, c.options);
 
-  const std::string log = a.tests_log.empty() ? std::filesystem::path(a.out).replace_extension(".tests.csv").string() : a.tests_log;
-  tj::write_navigation_csv(a.out, tj::to_navigation_solution(s, c.time_scale));
+  write_solution(a.out, tj::to_navigation_solution(s, c.time_scale));
   tj::write_ins_test_log(log, s);
 
   // Summary: epochs, rejections per sensor, final sigmas and calibration states.
@@ -90,7 +122,8 @@ void add_trajectory_command(CLI::App& app, Command& run) {
   cmd->add_option("--config", a->config, "YAML naming streams, column maps, lever arms, noise and test levels");
   cmd->add_option("--out", a->out, "trajectory CSV to write (time, E/N/U, lat/lon/h, roll/pitch/heading, velocity, sigmas)");
   cmd->add_flag("--smooth", a->smooth, "Rauch-Tung-Striebel smoother after the forward filter (post-processing)");
-  cmd->add_option("--model", a->model, "ins (3-D error-state filter)")->check(CLI::IsMember({"ins"}));
+  cmd->add_option("--model", a->model, "ins (3-D error-state filter) or planar-straight|planar-circle|planar-kinematic; default: the YAML's model")
+      ->check(CLI::IsMember({"ins", "planar-straight", "planar-circle", "planar-kinematic"}));
   cmd->add_option("--set", a->overrides, "override a YAML key: --set gnss.sigma_m=[2,2,4] (repeatable)");
   cmd->add_option("--tests-log", a->tests_log, "per-update test log CSV (default: OUT with .tests.csv)");
   cmd->add_flag("--quiet", a->quiet, "no progress on stderr");

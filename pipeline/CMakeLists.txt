@@ -7,6 +7,7 @@ add_library(georeg_pipeline
   registration_report.cpp
   demo.cpp
   sensor_calibration.cpp
+  planar_run.cpp
   sensor_streams.cpp
   trajectory_config.cpp
 )

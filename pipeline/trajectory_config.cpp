@@ -192,7 +192,9 @@ TrajectoryConfig load_trajectory_config(const std::string& yaml_path, const std:
   TrajectoryConfig c;
   c.path = yaml_path;
   c.model = r.text(root, "", "model", false, "ins");
-  if (c.model != "ins") r.fail(root["model"], "model", "unknown model '" + c.model + "' (expected ins)");
+  if (c.model != "ins" && c.model != "planar-straight" && c.model != "planar-circle" && c.model != "planar-kinematic")
+    r.fail(root["model"], "model",
+           "unknown model '" + c.model + "' (expected ins, planar-straight, planar-circle or planar-kinematic)");
   c.time_scale = parse_time_scale(r.text(root, "", "time_scale", false, "relative"), r, root);
   const fs::path yaml_dir = fs::absolute(yaml_path).parent_path();
   const fs::path data_root = root["data_root"] ? fs::path(expand_env(r.text(root, "", "data_root", true), yaml_path)) : yaml_dir;
@@ -258,10 +260,12 @@ TrajectoryConfig load_trajectory_config(const std::string& yaml_path, const std:
   c.gnss_fixes = fixes.t_s.size();
   if (latency == "auto") {
     if (odometer.empty()) r.fail(gnss["latency_s"], "gnss.latency_s", "auto needs an odometer stream (GNSS positions against odometer speed)");
+    // calibrate_sensors takes a clockwise (course-like) rate: minus the body-up gyro.
     tj::ScalarSeries yaw_rate;
-    yaw_rate.name = "gyro_z";
-    for (const auto& s : c.inputs.imu) yaw_rate.push_back(s.t_s, Eigen::Matrix<double, 1, 1>(s.gyro.z()));
+    yaw_rate.name = "gyro_down";
+    for (const auto& s : c.inputs.imu) yaw_rate.push_back(s.t_s, Eigen::Matrix<double, 1, 1>(-s.gyro.z()));
     const SensorCalibration cal = calibrate_sensors(fixes, yaw_rate, odometer);
+    c.calibration = cal;
     o.gnss_latency_s = cal.gnss_position_latency_s;
     o.initial_gnss_latency_sigma_s = cal.gnss_position_latency_s_sigma;
     c.latency_source = "sensors (calibrate_sensors)";

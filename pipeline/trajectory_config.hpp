@@ -5,7 +5,8 @@
 //
 // Layout (every key is checked; an unknown key, a missing required key or a bad value is an
 // io::InputError naming the file and the key path, e.g. "gnss.lever_arm_m"):
-//   model: ins                         # ins (3-D filter); planar models: see docs/trajectory.md
+//   model: ins                         # ins (3-D filter) | planar-straight | planar-circle |
+//                                      # planar-kinematic (pipeline/planar_run.hpp)
 //   data_root: ${GEOREG_DATA}          # base of relative stream paths (env vars expanded);
 //                                      # default: the YAML's own folder
 //   time_scale: device_boot            # relative | unix | gps_week_seconds | device_boot
@@ -34,10 +35,12 @@
 // `--set key.path=value` overrides any key before it is interpreted (the value is parsed as YAML,
 // so `--set gnss.sigma_m=[2,2,4]` works).
 
+#include "pipeline/sensor_calibration.hpp"
 #include "trajectory/earth_model.hpp"
 #include "trajectory/ins_filter.hpp"
 #include "trajectory/time_series.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,6 +54,9 @@ struct TrajectoryConfig {
   trajectory::InsOptions options;
   trajectory::Geodetic origin;      ///< tangent-frame origin: the first GNSS fix
   std::string latency_source;       ///< "config" or "sensors (calibrate_sensors)"
+  /// With `latency_s: auto`: the whole sensor calibration (odometer scale, gyro offset, latencies),
+  /// which the planar models use as fixed corrections.
+  std::optional<SensorCalibration> calibration;
   std::size_t gnss_fixes = 0, imu_samples = 0, odometer_samples = 0;
 };
 

@@ -39,6 +39,7 @@ add_library(georeg_trajectory
   strapdown.cpp
   time_checks.cpp
   time_series.cpp
+  update_test_log.cpp
 )
 add_library(georeg::trajectory ALIAS georeg_trajectory)
 target_include_directories(georeg_trajectory PUBLIC ${PROJECT_SOURCE_DIR})

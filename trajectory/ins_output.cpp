@@ -1,7 +1,6 @@
 #include "trajectory/ins_output.hpp"
 
-#include "io/atomic_file.hpp"
-#include "io/text_parse.hpp"
+#include "trajectory/update_test_log.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -40,35 +39,11 @@ NavigationSolution to_navigation_solution(const InsSolution& solution, TimeScale
 }
 
 void write_ins_test_log(const std::string& path, const InsSolution& solution) {
-  std::string text =
-      "t_s,sensor,input_index,observations,kept,global_T,global_critical,global_passed,excluded,max_abs_w,"
-      "w_critical,min_mdb,max_mdb,system_noise_inflated\n";
-  for (const InsUpdateRecord& u : solution.updates) {
-    double max_w = 0.0;
-    for (double w : u.test.w) max_w = std::max(max_w, std::abs(w));
-    const auto [min_mdb, max_mdb] = u.test.mdb.empty()
-                                        ? std::pair<double, double>{0.0, 0.0}
-                                        : std::pair<double, double>{*std::min_element(u.test.mdb.begin(), u.test.mdb.end()),
-                                                                    *std::max_element(u.test.mdb.begin(), u.test.mdb.end())};
-    io::append_number(text, u.t_s);
-    text += ',';
-    text += to_string(u.sensor);
-    text += ',' + std::to_string(u.input_index) + ',' + std::to_string(u.test.num_observations) + ',' +
-            std::to_string(u.test.dof) + ',';
-    for (double v : {u.test.global_statistic, u.test.global_critical}) {
-      io::append_number(text, v);
-      text += ',';
-    }
-    text += (u.test.global_passed ? "1," : "0,") + std::to_string(u.test.num_excluded) + ',';
-    for (double v : {max_w, u.test.w_critical, min_mdb, max_mdb}) {
-      io::append_number(text, v);
-      text += ',';
-    }
-    text += u.system_noise_inflated ? "1\n" : "0\n";
-  }
-  io::AtomicFile file(path);
-  file.stream() << text;
-  file.commit();
+  std::vector<UpdateLogRow> rows;
+  rows.reserve(solution.updates.size());
+  for (const InsUpdateRecord& u : solution.updates)
+    rows.push_back({u.t_s, to_string(u.sensor), u.input_index, &u.test, u.system_noise_inflated});
+  write_update_test_log(path, rows);
 }
 
 }  // namespace georeg::trajectory

@@ -16,9 +16,7 @@ namespace georeg::trajectory {
 /// level frame, so roll is about the forward and pitch about the left axis).
 NavigationSolution to_navigation_solution(const InsSolution& solution, TimeScale time_scale);
 
-/// Writes the per-update test log as CSV: time, sensor, input index, observations, kept,
-/// global statistic and critical value, passed, excluded count, largest |w| and its critical
-/// value, smallest and largest MDB, system-noise inflation. Through an atomic file.
+/// Writes the per-update test log (trajectory/update_test_log.hpp).
 void write_ins_test_log(const std::string& path, const InsSolution& solution);
 
 }  // namespace georeg::trajectory

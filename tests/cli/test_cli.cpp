@@ -530,3 +530,18 @@ TEST_F(Cli, TrajectoryBadConfigurationNamesTheKey) {
   fs::copy(std::string(GEOREG_SOURCE_DIR) + "/examples", in.dir, fs::copy_options::skip_existing | fs::copy_options::recursive);
   expect_error(run("trajectory --config " + no_lever + " --out " + path("t.csv")), {"gnss.lever_arm_m", "missing"});
 }
+
+TEST_F(Cli, TrajectoryPlanarModelsFromTheSameConfig) {
+  const std::string config = std::string(GEOREG_SOURCE_DIR) + "/examples/comma2k19.yaml";
+  for (const char* model : {"planar-straight", "planar-circle", "planar-kinematic"}) {
+    const CliRun r = run("trajectory --config " + config + " --model " + model + " --out " + path("p.tum") + " --quiet");
+    ASSERT_EQ(r.exit_code, 0) << model << ": " << r.err;
+    EXPECT_NE(r.out.find(model), std::string::npos) << r.out;
+    const CliRun e = run("trajectory evaluate --est " + path("p.tum") + " --ref " + data_path(kComma + "reference_pose.csv") +
+                         " --ref-format comma2k19 --out " + path("m.json"));
+    ASSERT_EQ(e.exit_code, 0) << e.err;
+    std::ifstream in(path("m.json"));
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_LE(j["ate_h_rms_m"].get<double>(), 1.0) << model;  // issue 6: planar models <= 1 m
+  }
+}
