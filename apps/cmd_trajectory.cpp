@@ -96,8 +96,9 @@ int run_trajectory(const TrajectoryArgs& a) {
   std::printf("georeg trajectory: %zu epochs (%s) from %zu IMU samples, %zu GNSS fixes, %zu odometer samples; %.1f s\n",
               s.epochs.size(), a.smooth ? "smoothed" : "forward filter", c.imu_samples, c.gnss_fixes, c.odometer_samples,
               n.nav.t_s - s.alignment_time_s);
-  if (s.imu_samples_dropped || s.imu_gaps)
-    std::printf("  IMU: %zu samples dropped (time not increasing), %zu gaps bridged\n", s.imu_samples_dropped, s.imu_gaps);
+  if (s.imu_samples_dropped || s.imu_gaps || s.gnss_dropped || s.odometer_dropped)
+    std::printf("  time not increasing, dropped: %zu IMU, %zu GNSS, %zu odometer samples; %zu IMU gaps bridged\n",
+                s.imu_samples_dropped, s.gnss_dropped, s.odometer_dropped, s.imu_gaps);
   for (const auto& [sensor, k] : counts)
     std::printf("  %-14s %6zu updates, global test failed %zu, observations excluded %zu, system noise inflated %zu\n",
                 sensor.c_str(), k.updates, k.failed, k.excluded, k.inflated);

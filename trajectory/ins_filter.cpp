@@ -74,7 +74,8 @@ class ForwardFilter {
  public:
   ForwardFilter(const InsInputs& in, const InsOptions& opt, InsSolution& sol)
       : in_(in), opt_(opt), sol_(sol), frame_(sol.frame), moving_(moving_states(opt)),
-        odo_(speed_windows(in.odometer, opt.odometer_interval_s)) {}
+        gnss_(increasing(in.gnss, sol.gnss_dropped)), vel_(increasing(in.gnss_velocity, sol.gnss_velocity_dropped)),
+        odo_(speed_windows(increasing(in.odometer, sol.odometer_dropped), opt.odometer_interval_s)) {}
 
   void run(const Progress& progress) {
     const std::vector<ImuSample> imu = increasing_imu();
@@ -108,6 +109,22 @@ class ForwardFilter {
   }
 
  private:
+  /// The samples whose time is finite and later than the previous kept one; `dropped` counts the
+  /// rest (a stream that steps back in time is reported and handled, never trusted).
+  template <class Sample>
+  static std::vector<Sample> increasing(const std::vector<Sample>& in, std::size_t& dropped) {
+    std::vector<Sample> out;
+    out.reserve(in.size());
+    for (const Sample& s : in) {
+      if (!std::isfinite(s.t_s) || (!out.empty() && s.t_s <= out.back().t_s)) {
+        ++dropped;
+        continue;
+      }
+      out.push_back(s);
+    }
+    return out;
+  }
+
   std::vector<ImuSample> increasing_imu() {
     std::vector<ImuSample> out;
     out.reserve(in_.imu.size());
@@ -132,7 +149,7 @@ class ForwardFilter {
   /// course, roll and pitch from the mean specific force of the window before it with the forward
   /// acceleration (from the fixes' speed change) removed. Returns the IMU index to start from.
   std::size_t align(const std::vector<ImuSample>& imu) {
-    const auto& fixes = in_.gnss;
+    const auto& fixes = gnss_;
     if (fixes.size() < 2) throw std::invalid_argument("ins: need at least 2 GNSS fixes for the alignment");
     std::size_t a = 0, j = 1;
     Eigen::Vector3d v = Eigen::Vector3d::Zero();
@@ -299,8 +316,8 @@ class ForwardFilter {
 
     // Skip events before the start.
     while (next_gnss_ < fixes.size() && fixes[next_gnss_].t_s - x_.gnss_latency_s <= x_.nav.t_s) ++next_gnss_;
-    while (next_vel_ < in_.gnss_velocity.size() &&
-           in_.gnss_velocity[next_vel_].t_s - opt_.gnss_velocity_latency_s <= x_.nav.t_s)
+    while (next_vel_ < vel_.size() &&
+           vel_[next_vel_].t_s - opt_.gnss_velocity_latency_s <= x_.nav.t_s)
       ++next_vel_;
     while (next_odo_ < odo_.size() && odo_[next_odo_].t_s <= x_.nav.t_s) ++next_odo_;
     return i0;
@@ -308,9 +325,9 @@ class ForwardFilter {
 
   double next_event_time() const {
     double t = std::numeric_limits<double>::infinity();
-    if (next_gnss_ < in_.gnss.size()) t = std::min(t, in_.gnss[next_gnss_].t_s - x_.gnss_latency_s);
-    if (next_vel_ < in_.gnss_velocity.size())
-      t = std::min(t, in_.gnss_velocity[next_vel_].t_s - opt_.gnss_velocity_latency_s);
+    if (next_gnss_ < gnss_.size()) t = std::min(t, gnss_[next_gnss_].t_s - x_.gnss_latency_s);
+    if (next_vel_ < vel_.size())
+      t = std::min(t, vel_[next_vel_].t_s - opt_.gnss_velocity_latency_s);
     if (next_odo_ < odo_.size()) t = std::min(t, odo_[next_odo_].t_s);
     return t;
   }
@@ -351,14 +368,14 @@ class ForwardFilter {
 
   void process_events(double t, const ImuSample& s) {
     constexpr double kSameTime = 1e-9;
-    while (next_gnss_ < in_.gnss.size() && in_.gnss[next_gnss_].t_s - x_.gnss_latency_s <= t + kSameTime) {
-      const auto& fix = in_.gnss[next_gnss_];
+    while (next_gnss_ < gnss_.size() && gnss_[next_gnss_].t_s - x_.gnss_latency_s <= t + kSameTime) {
+      const auto& fix = gnss_[next_gnss_];
       if (!in_outage(fix.t_s)) update_gnss_position(fix, next_gnss_);
       ++next_gnss_;
     }
-    while (next_vel_ < in_.gnss_velocity.size() &&
-           in_.gnss_velocity[next_vel_].t_s - opt_.gnss_velocity_latency_s <= t + kSameTime) {
-      const auto& vel = in_.gnss_velocity[next_vel_];
+    while (next_vel_ < vel_.size() &&
+           vel_[next_vel_].t_s - opt_.gnss_velocity_latency_s <= t + kSameTime) {
+      const auto& vel = vel_[next_vel_];
       if (!in_outage(vel.t_s)) update_gnss_velocity(vel, next_vel_);
       ++next_vel_;
     }
@@ -483,6 +500,8 @@ class ForwardFilter {
   InsSolution& sol_;
   const TangentFrame& frame_;
   std::array<bool, kNumStates> moving_;
+  std::vector<InsInputs::Position> gnss_;
+  std::vector<InsInputs::Velocity> vel_;
   std::vector<SpeedWindow> odo_;
   Nominal x_;
   StateMatrix P_ = StateMatrix::Zero();
@@ -552,6 +571,9 @@ InsSolution run_ins_filter(const InsInputs& inputs, const InsOptions& options, c
   options.validate();
   if (inputs.imu.empty()) throw std::invalid_argument("ins: no IMU samples");
   if (inputs.gnss.empty()) throw std::invalid_argument("ins: no GNSS fixes");
+  for (const auto& f : inputs.gnss)
+    if (!f.p_t.allFinite() || !(f.sigma_m.minCoeff() > 0.0))
+      throw std::invalid_argument("ins: GNSS fix at t = " + std::to_string(f.t_s) + " has a non-finite position or a sigma <= 0");
   InsSolution solution(frame);
   ForwardFilter(inputs, options, solution).run(progress);
   return solution;

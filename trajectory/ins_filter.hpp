@@ -131,6 +131,7 @@ struct InsSolution {
   std::vector<InsUpdateRecord> updates;
   std::size_t imu_samples_used = 0, imu_samples_dropped = 0;  ///< dropped: time not increasing
   std::size_t imu_gaps = 0;                 ///< steps longer than 5 nominal intervals, bridged
+  std::size_t gnss_dropped = 0, gnss_velocity_dropped = 0, odometer_dropped = 0;  ///< time not increasing
   double alignment_time_s = 0.0;
   bool static_alignment = false;
   explicit InsSolution(const TangentFrame& f) : frame(f) {}

@@ -12,6 +12,7 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <limits>
 
 using namespace georeg::trajectory;
 namespace ins = georeg::trajectory::ins;
@@ -149,3 +150,28 @@ TEST_P(InsSimulated, CovarianceTellsTheTruthAndTestsRejectAboutAlpha) {
 INSTANTIATE_TEST_SUITE_P(Grades, InsSimulated,
                          ::testing::Values(Case{ImuGrade::tactical(), "tactical"}, Case{ImuGrade::consumer(), "consumer"}),
                          [](const auto& info) { return std::string(info.param.name); });
+
+TEST(InsStreams, GapsAndTimeGoingBackwardsAreReportedAndHandled) {
+  SimulationOptions sim = drive_options(ImuGrade::consumer(), 7, PathShape::UrbanGrid);
+  sim.path.duration_s = 180.0;
+  const SimulatedDrive d = simulate_drive(sim);
+  InsInputs in = filter_inputs(d);
+  const std::size_t n_imu = in.imu.size();
+  std::swap(in.imu[20000], in.imu[20001]);                               // one step back in time
+  in.imu.erase(in.imu.begin() + 25000, in.imu.begin() + 25100);          // a 0.5 s gap
+  in.gnss.insert(in.gnss.begin() + 60, in.gnss[50]);                     // a stale fix out of order
+  in.odometer.insert(in.odometer.begin() + 900, in.odometer[800]);       // a stale speed
+  in.imu[30000].t_s = std::numeric_limits<double>::quiet_NaN();          // a broken time stamp
+  const InsOptions o = filter_options(d);
+  InsSolution s = run_ins_filter(in, o, TangentFrame(d.options.path.origin));
+  EXPECT_EQ(s.imu_samples_dropped, 2u);  // the sample after the swap, and the NaN time
+  EXPECT_EQ(s.imu_gaps, 1u);
+  EXPECT_EQ(s.gnss_dropped, 1u);
+  EXPECT_EQ(s.odometer_dropped, 1u);
+  EXPECT_LT(s.imu_samples_used, n_imu);
+  // Still a sound solution: the last epoch within 3 sigma of the truth horizontally.
+  const InsEpoch& last = s.epochs.back();
+  const PathState truth = ReferencePath(d.options.path).state_at(last.nominal.nav.t_s);
+  const Eigen::Vector2d e = (truth.p_t - last.nominal.nav.p_t).head<2>();
+  EXPECT_LT(e.norm(), 3.0 * std::sqrt(last.P(0, 0) + last.P(1, 1))) << e.transpose();
+}
