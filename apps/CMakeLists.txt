@@ -3,9 +3,11 @@ add_executable(georeg
   cmd_register.cpp
   cmd_demo.cpp
   cmd_las.cpp
+  cmd_georef.cpp cmd_convert.cpp
   cmd_sensors.cpp
   cmd_trajectory.cpp
   cmd_trajectory_evaluate.cpp
+  cmd_odometry.cpp
 )
 target_link_libraries(georeg PRIVATE georeg::pipeline CLI11::CLI11)
 set_target_properties(georeg PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -3,10 +3,14 @@
 #include "io/error.hpp"
 #include "io/matrix_text.hpp"
 #include "io/point_cloud_io.hpp"
+#include "io/target_csv.hpp"
 #include "pipeline/registration_report.hpp"
 #include "registration/coarse_registration.hpp"
 #include "registration/registration.hpp"
+#include "registration/target_alignment.hpp"
+#include "registration/target_matching.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -26,6 +30,10 @@ struct RegisterArgs {
   double coarse_voxel = 0.5;
   double coarse_noise = 0.0;  // 0: one coarse voxel
   std::uint64_t seed = 1;
+  std::string source_targets, target_targets;  // --coarse targets: target CSVs of each scan
+  std::string target_matching = "id";          // id | geometry
+  double target_sigma = 0.002;                 // per axis [m], for CSV lines without sigmas
+  registration::TargetAlignmentOptions target_options;
   registration::RegistrationOptions options;
   bool quiet = false;
 };
@@ -39,6 +47,40 @@ io::PointCloud load_cloud(const std::string& path, const char* role) {
                                        std::to_string(cloud.size()) + " points read)");
   }
   return cloud;
+}
+
+/// The targets of one scan as observations; a line without sigmas gets `default_sigma` per axis.
+std::vector<registration::TargetObservation> load_targets(const std::string& path, double default_sigma) {
+  std::vector<registration::TargetObservation> out;
+  for (const io::TargetRecord& r : io::read_target_csv(path)) {
+    registration::TargetObservation o;
+    o.id = r.id;
+    o.centre = r.position;
+    const Eigen::Vector3d sigma = r.has_sigma ? r.sigma : Eigen::Vector3d::Constant(default_sigma);
+    o.covariance = sigma.cwiseAbs2().asDiagonal();
+    out.push_back(o);
+  }
+  return out;
+}
+
+/// The coarse stage by targets: pairs by id or by distance geometry, then the adjustment.
+nlohmann::json coarse_by_targets(const RegisterArgs& a, registration::TargetAlignmentResult& result) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto source = load_targets(a.source_targets, a.target_sigma);
+  const auto target = load_targets(a.target_targets, a.target_sigma);
+  registration::TargetMatchingResult matching;
+  std::vector<registration::TargetPair> pairs;
+  if (a.target_matching == "geometry") {
+    matching = registration::match_targets(source, target);
+    if (matching.valid) pairs = matching.pairs;
+    else result.message = "target matching failed: " + matching.message;
+  } else {
+    pairs = registration::pair_by_id(source, target);
+  }
+  if (a.target_matching == "id" || matching.valid) result = registration::align_targets(pairs, a.target_options);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return pipeline::targets_coarse_json(result, a.target_options, a.target_matching,
+                                       a.target_matching == "geometry" ? &matching : nullptr, ms);
 }
 
 int run_register(RegisterArgs& a) {
@@ -67,8 +109,24 @@ int run_register(RegisterArgs& a) {
   if (const std::string why = a.options.validate(); !why.empty()) {
     throw std::invalid_argument("options: " + why);
   }
-  if (a.coarse != "none" && a.coarse != "fpfh") {
-    throw std::invalid_argument("--coarse: unknown method '" + a.coarse + "' (expected fpfh or none)");
+  if (a.coarse != "none" && a.coarse != "fpfh" && a.coarse != "targets") {
+    throw std::invalid_argument("--coarse: unknown method '" + a.coarse + "' (expected fpfh, targets or none)");
+  }
+  const bool with_targets = a.coarse == "targets";
+  if (with_targets) {
+    if (!a.init.empty()) throw std::invalid_argument("--init and --coarse targets exclude each other");
+    if (a.source_targets.empty() || a.target_targets.empty()) {
+      throw std::invalid_argument("--coarse targets needs --source-targets and --target-targets");
+    }
+    if (a.target_matching != "id" && a.target_matching != "geometry") {
+      throw std::invalid_argument("--target-matching: unknown '" + a.target_matching + "' (expected id or geometry)");
+    }
+    if (!(a.target_sigma > 0.0)) throw std::invalid_argument("--target-sigma: must be > 0 [m]");
+    if (const std::string why = a.target_options.validate(); !why.empty()) {
+      throw std::invalid_argument("target options: " + why);
+    }
+  } else if (!a.source_targets.empty() || !a.target_targets.empty()) {
+    throw std::invalid_argument("--source-targets / --target-targets need --coarse targets");
   }
   const bool with_coarse = a.coarse == "fpfh";
   registration::CoarseOptions coarse_options = registration::CoarseOptions::for_voxel(a.coarse_voxel);
@@ -88,6 +146,10 @@ int run_register(RegisterArgs& a) {
   }
 
   const Eigen::Isometry3d init = a.init.empty() ? Eigen::Isometry3d::Identity() : io::read_transform_text(a.init);
+  // Targets first: their files are small, so their errors come before the clouds are read.
+  registration::TargetAlignmentResult targets;
+  nlohmann::json targets_j;
+  if (with_targets) targets_j = coarse_by_targets(a, targets);
   const io::PointCloud source = load_cloud(a.source, "source");
   const io::PointCloud target = load_cloud(a.target, "target");
 
@@ -110,6 +172,25 @@ int run_register(RegisterArgs& a) {
     if (!a.quiet) std::cout << "georeg register coarse: " << ctf.coarse.brief_report() << "\n";
     coarse_j = pipeline::coarse_json(ctf.coarse, coarse_options);
     result = std::move(ctf.fine);
+  } else if (with_targets) {
+    if (!targets.valid) {
+      // As for fpfh: a failed coarse stage is reported, never replaced by an identity start.
+      nlohmann::json j;
+      j["coarse"] = targets_j;
+      j["error"] = "coarse registration failed: " + targets.message;
+      j["source"] = a.source;
+      j["target"] = a.target;
+      pipeline::write_json_file(a.out, j);
+      std::cerr << "error: coarse registration failed: " << targets.message << "\n";
+      return 3;
+    }
+    if (!a.quiet) {
+      std::cout << "georeg register coarse (targets): " << targets.brief_report() << "\n";
+      for (const auto& x : targets.excluded) std::cout << "  excluded " << x.reason << "\n";
+    }
+    coarse_j = targets_j;
+    // The fine stage starts from the target transform (its rigid part when a scale was estimated).
+    result = registration::register_clouds(source, target, targets.T_target_source, a.options);
   } else {
     result = registration::register_clouds(source, target, init, a.options);
   }
@@ -118,7 +199,7 @@ int run_register(RegisterArgs& a) {
   nlohmann::json j = pipeline::registration_json(result, a.options);
   j["source"] = a.source;
   j["target"] = a.target;
-  if (with_coarse) j["coarse"] = coarse_j;
+  if (with_coarse || with_targets) j["coarse"] = coarse_j;
   std::unique_ptr<io::PointCloud> aligned;
   if (!a.aligned.empty()) {
     aligned = std::make_unique<io::PointCloud>(source);
@@ -173,7 +254,12 @@ void add_register_command(CLI::App& app, Command& run) {
   cmd->add_option("--init", args->init, "Initial T_target_source: 4x4 text matrix, row-major");
   cmd->add_option("--threads", o.threads, "Worker threads (results identical for any count)")->capture_default_str();
   cmd->add_option("--aligned", args->aligned, "Write the source transformed by the result (format by extension)");
-  cmd->add_option("--coarse", args->coarse, "Coarse stage before the fine one, from any start: fpfh | none")->capture_default_str();
+  cmd->add_option("--coarse", args->coarse, "Coarse stage before the fine one, from any start: fpfh | targets | none")->capture_default_str();
+  cmd->add_option("--source-targets", args->source_targets, "--coarse targets: target centres in the source scan, CSV id,x,y,z[,sigma_x,sigma_y,sigma_z] [m]");
+  cmd->add_option("--target-targets", args->target_targets, "--coarse targets: target centres in the target scan (or control coordinates), same CSV");
+  cmd->add_option("--target-matching", args->target_matching, "Pair targets by: id (same id in both files) | geometry (distances, ids ignored)")->capture_default_str();
+  cmd->add_option("--target-sigma", args->target_sigma, "Per-axis centre sigma [m] for CSV lines without sigmas")->capture_default_str();
+  cmd->add_option("--target-alpha", args->target_options.alpha_w, "Significance of the w-tests of data snooping (0 = off)")->capture_default_str();
   cmd->add_option("--coarse-solver", args->coarse_solver, "Coarse robust solver: clique (max clique + GNC-TLS) | ransac")->capture_default_str();
   cmd->add_option("--coarse-voxel", args->coarse_voxel, "Coarse keypoint grid [m]; FPFH radii 2 and 5 voxels")->capture_default_str();
   cmd->add_option("--coarse-noise", args->coarse_noise, "Coarse inlier bound [m], 0 = one coarse voxel")->capture_default_str();

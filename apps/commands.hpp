@@ -17,6 +17,7 @@ void add_demo_command(CLI::App& app, Command& run);
 
 /// `georeg las info FILE [--json]`: header, VLRs/EVLRs, counts by return and class, bounds.
 void add_las_command(CLI::App& app, Command& run);
+void add_georef_command(CLI::App& app, Command& run); void add_convert_command(CLI::App& app, Command& run);  ///< `georeg georef` (apps/cmd_georef.cpp), `georeg convert IN OUT` (apps/cmd_convert.cpp)
 
 /// `georeg sensors inspect FILE...` and `georeg sensors convert IN --out fixes.csv`.
 void add_sensors_command(CLI::App& app, Command& run);
@@ -28,5 +29,6 @@ void add_trajectory_command(CLI::App& app, Command& run);
 /// `georeg trajectory evaluate --est E --ref R --out metrics.json`: ATE / RPE against a reference,
 /// registered under the `trajectory` subcommand (apps/cmd_trajectory_evaluate.cpp).
 void add_trajectory_evaluate_command(CLI::App& trajectory_subcommand, Command& run);
+void add_odometry_command(CLI::App& app, Command& run);  ///< `georeg odometry`: LiDAR odometry, TUM out (apps/cmd_odometry.cpp)
 
 }  // namespace georeg::apps

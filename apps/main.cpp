@@ -15,8 +15,10 @@ int main(int argc, char** argv) {
   georeg::apps::add_register_command(app, run);
   georeg::apps::add_demo_command(app, run);
   georeg::apps::add_las_command(app, run);
+  georeg::apps::add_georef_command(app, run); georeg::apps::add_convert_command(app, run);
   georeg::apps::add_sensors_command(app, run);
   georeg::apps::add_trajectory_command(app, run);
+  georeg::apps::add_odometry_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -23,6 +23,7 @@ add_library(georeg_io
   uos_3d.cpp
   xyz_text.cpp
   sensor_csv.cpp
+  target_csv.cpp
 )
 add_library(georeg::io ALIAS georeg_io)
 target_include_directories(georeg_io PUBLIC ${PROJECT_SOURCE_DIR})

@@ -10,6 +10,7 @@ add_library(georeg_pipeline
   planar_run.cpp
   sensor_streams.cpp
   trajectory_config.cpp
+  georeference.cpp scanner_calibration.cpp
 )
 add_library(georeg::pipeline ALIAS georeg_pipeline)
 target_include_directories(georeg_pipeline PUBLIC ${PROJECT_SOURCE_DIR})

@@ -95,6 +95,54 @@ nlohmann::json coarse_json(const registration::CoarseResult& r, const registrati
   return j;
 }
 
+nlohmann::json targets_coarse_json(const registration::TargetAlignmentResult& r,
+                                   const registration::TargetAlignmentOptions& o, const std::string& matching,
+                                   const registration::TargetMatchingResult* m, double time_ms) {
+  auto vec = [](const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); };
+  nlohmann::json j;
+  j["method"] = "targets";
+  j["matching"] = matching;
+  j["correspondences"] = r.residuals.size();
+  j["inliers"] = r.num_used;
+  j["valid"] = r.valid;
+  j["message"] = r.message;
+  j["time_ms"] = time_ms;
+  j["T_target_source"] = matrix_json(r.T_target_source.matrix());
+  j["scale"] = r.scale;
+  j["sigma0"] = r.sigma0;
+  j["redundancy"] = r.redundancy;
+  j["vtpv"] = r.vtpv;
+  j["global_test"] = {{"lower", r.global_lower}, {"upper", r.global_upper}, {"passed", r.global_test_passed},
+                      {"alpha", o.alpha_global}};
+  j["w_critical"] = r.w_critical;
+  j["outliers_remaining"] = r.outliers_remaining;
+  j["covariance"] = matrix_json(r.covariance);
+  j["covariance_a_posteriori"] = matrix_json(r.covariance_a_posteriori);
+  j["origin"] = vec(r.origin);
+  nlohmann::json residuals = nlohmann::json::array();
+  for (const auto& t : r.residuals) {
+    residuals.push_back({{"source_id", t.source_id}, {"target_id", t.target_id}, {"used", t.used},
+                         {"v", vec(t.residual)}, {"sigma", vec(t.sigma)}, {"w", vec(t.w)},
+                         {"redundancy", vec(t.redundancy)}});
+  }
+  j["residuals"] = residuals;
+  nlohmann::json excluded = nlohmann::json::array();
+  for (const auto& x : r.excluded) {
+    excluded.push_back({{"source_id", x.source_id}, {"target_id", x.target_id}, {"round", x.round},
+                        {"axis", x.axis}, {"w", x.w}, {"critical", x.critical}, {"reason", x.reason}});
+  }
+  j["excluded"] = excluded;
+  if (m) {
+    nlohmann::json matches = nlohmann::json::array();
+    for (const auto& p : m->pairs) matches.push_back({p.source.id, p.target.id});
+    j["matching_result"] = {{"candidates", m->candidates}, {"edges", m->edges}, {"matches", matches},
+                            {"clique_exact", m->clique_exact}, {"valid", m->valid}, {"message", m->message}};
+  }
+  j["options"] = {{"estimate_scale", o.estimate_scale}, {"alpha_w", o.alpha_w}, {"alpha_global", o.alpha_global},
+                  {"min_targets", o.min_targets}, {"max_excluded", o.max_excluded}};
+  return j;
+}
+
 void write_json_file(const std::string& path, const nlohmann::json& j) {
   io::AtomicFile file(path);
   file.stream() << j.dump(2) << '\n';

@@ -531,6 +531,38 @@ TEST_F(Cli, TrajectoryBadConfigurationNamesTheKey) {
   expect_error(run("trajectory --config " + no_lever + " --out " + path("t.csv")), {"gnss.lever_arm_m", "missing"});
 }
 
+// `georeg odometry` on the 6-frame 64-beam sequence: a TUM with 6 poses at 10 Hz, the first the
+// identity, the last ~3.58 m ahead (data README: chain 5->0 = 3.576 m); a bad directory gives one
+// `error:` line, exit 1 and no output.
+TEST_F(Cli, OdometryWritesSixPosesAndRejectsABadDirectory) {
+  const std::string seq = data_path("pointclouds/hdl64_kitti_format_sequence_patchworkpp/velodyne");
+  const CliRun r = run("odometry --scans " + seq + " --out " + path("traj.tum") + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(path("traj.tum"));
+  std::vector<std::vector<double>> rows;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ss(line);
+    std::vector<double> v;
+    for (double x; ss >> x;) v.push_back(x);
+    rows.push_back(v);
+  }
+  ASSERT_EQ(rows.size(), 6u);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    ASSERT_EQ(rows[k].size(), 8u);
+    EXPECT_NEAR(rows[k][0], 0.1 * k, 1e-9);
+  }
+  EXPECT_NEAR(rows[0][1], 0.0, 1e-12);
+  EXPECT_NEAR(rows[0][7], 1.0, 1e-12);
+  EXPECT_NEAR(rows[5][1], 3.576, 0.02);
+  EXPECT_NEAR(rows[5][2], 0.058, 0.02);
+
+  fs::remove(path("traj.tum"));
+  const CliRun bad = run("odometry --scans " + path("no_such_dir") + " --out " + path("bad.tum"));
+  EXPECT_EQ(bad.exit_code, 1);
+  expect_error(bad, {"no_such_dir", "not a directory"});
+}
+
 TEST_F(Cli, TrajectoryPlanarModelsFromTheSameConfig) {
   const std::string config = std::string(GEOREG_SOURCE_DIR) + "/examples/comma2k19.yaml";
   for (const char* model : {"planar-straight", "planar-circle", "planar-kinematic"}) {
@@ -544,4 +576,303 @@ TEST_F(Cli, TrajectoryPlanarModelsFromTheSameConfig) {
     const nlohmann::json j = nlohmann::json::parse(in);
     EXPECT_LE(j["ate_h_rms_m"].get<double>(), 1.0) << model;  // issue 6: planar models <= 1 m
   }
+}
+
+// --- register --coarse targets (issue 4 item 3 / 4) ----------------------------------------------
+
+namespace {
+
+/// Five target centres in the HDL-32E target scan's frame; the source file holds them mapped by the
+/// reference transform, with a fixed +-0.5 mm error pattern; `wrong_id` is put 0.4 m off in the
+/// target file (a mistaken target); `id_offset` renames the source ids.
+void write_hdl_targets(const std::string& src_csv, const std::string& tgt_csv, int wrong_id, int id_offset) {
+  const Eigen::Isometry3d ref = georeg::io::read_transform_text(data_path(kHdl + "T_target_source.txt"));
+  const std::vector<Eigen::Vector3d> in_target = {
+      {4.0, 1.0, 0.2}, {-2.0, 5.0, 0.5}, {-5.0, -3.0, 0.1}, {3.0, -6.0, 0.8}, {1.0, 2.0, 1.5}};
+  std::ofstream s(src_csv), t(tgt_csv);
+  s.precision(10);
+  t.precision(10);
+  s << "id,x,y,z,sigma_x,sigma_y,sigma_z\n";
+  t << "# target scan, sigmas from --target-sigma\n";
+  for (std::size_t i = 0; i < in_target.size(); ++i) {
+    const int id = static_cast<int>(i) + 1;
+    const double e = (i % 2 ? 0.0005 : -0.0005);
+    const Eigen::Vector3d a = ref.inverse() * in_target[i] + Eigen::Vector3d(e, -e, e);
+    const Eigen::Vector3d b = in_target[i] + (id == wrong_id ? Eigen::Vector3d(0.4, 0.0, 0.0) : Eigen::Vector3d(-e, 0.0, e));
+    s << id + id_offset << ',' << a.x() << ',' << a.y() << ',' << a.z() << ",0.001,0.001,0.001\n";
+    t << id << ',' << b.x() << ',' << b.y() << ',' << b.z() << '\n';
+  }
+}
+
+}  // namespace
+
+TEST_F(Cli, RegisterCoarseTargetsExcludesTheWrongTargetThenRunsTheFineStage) {
+  const std::string src = data_path(kHdl + "source.ply"), tgt = data_path(kHdl + "target.ply");
+  const Eigen::Isometry3d ref = georeg::io::read_transform_text(data_path(kHdl + "T_target_source.txt"));
+  write_hdl_targets(path("s.csv"), path("t.csv"), 5, 0);
+  const CliRun r = run("register --source " + src + " --target " + tgt + " --coarse targets --source-targets " +
+                       path("s.csv") + " --target-targets " + path("t.csv") + " --out " + path("result.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("excluded target 5"), std::string::npos) << r.out;
+  std::ifstream in(path("result.json"));
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const nlohmann::json& c = j["coarse"];
+  EXPECT_EQ(c["method"], "targets");
+  EXPECT_EQ(c["matching"], "id");
+  EXPECT_TRUE(c["valid"].get<bool>());
+  EXPECT_EQ(c["correspondences"].get<int>(), 5);
+  EXPECT_EQ(c["inliers"].get<int>(), 4);
+  ASSERT_EQ(c["excluded"].size(), 1u);
+  EXPECT_EQ(c["excluded"][0]["target_id"].get<int>(), 5);
+  EXPECT_GT(std::abs(c["excluded"][0]["w"].get<double>()), c["w_critical"].get<double>());
+  EXPECT_EQ(c["residuals"].size(), 5u);
+  EXPECT_FALSE(c["residuals"][4]["used"].get<bool>());
+  EXPECT_NEAR(c["residuals"][4]["v"][0].get<double>(), -0.4, 0.01);  // the 0.4 m it was put off by
+  EXPECT_EQ(c["covariance"].size(), 6u);
+  EXPECT_GT(c["covariance"][2][2].get<double>(), 0.0);
+  EXPECT_EQ(c["redundancy"].get<int>(), 6);
+  EXPECT_GT(c["sigma0"].get<double>(), 0.0);
+  EXPECT_LT(c["sigma0"].get<double>(), 2.0);
+  const Eigen::Isometry3d Tc = matrix_from_json(c["T_target_source"]);
+  EXPECT_LT(rotation_error_deg(Tc, ref), 0.02);
+  EXPECT_LT((ref.inverse() * Tc).translation().norm(), 0.003);
+  // The fine stage ran from it.
+  const Eigen::Isometry3d T = matrix_from_json(j["T_target_source"]);
+  EXPECT_TRUE(j["converged"].get<bool>());
+  EXPECT_LT(rotation_error_deg(T, ref), 1.0);
+  EXPECT_LT((ref.inverse() * T).translation().norm(), 0.05);
+
+  // Without ids: the same targets matched by their distances (source ids renamed 101..105); the
+  // wrong target fits no distance and is left out of the match.
+  write_hdl_targets(path("s2.csv"), path("t2.csv"), 5, 100);
+  const CliRun g = run("register --source " + src + " --target " + tgt + " --coarse targets --target-matching geometry" +
+                       " --source-targets " + path("s2.csv") + " --target-targets " + path("t2.csv") + " --quiet --out " +
+                       path("geometry.json"));
+  ASSERT_EQ(g.exit_code, 0) << g.err;
+  std::ifstream gin(path("geometry.json"));
+  const nlohmann::json gj = nlohmann::json::parse(gin);
+  EXPECT_EQ(gj["coarse"]["matching"], "geometry");
+  ASSERT_EQ(gj["coarse"]["matching_result"]["matches"].size(), 4u);
+  for (const auto& m : gj["coarse"]["matching_result"]["matches"]) EXPECT_EQ(m[0].get<int>(), m[1].get<int>() + 100);
+  EXPECT_LT(rotation_error_deg(matrix_from_json(gj["coarse"]["T_target_source"]), ref), 0.02);
+}
+
+TEST_F(Cli, RegisterCoarseTargetsBadInput) {
+  const std::string clouds = "register --source " + data_path(kHdl + "source.ply") + " --target " +
+                             data_path(kHdl + "target.ply") + " --out " + path("result.json");
+  {
+    std::ofstream(path("bad.csv")) << "id,x,y,z\n1,0,0,0\n2,1,x,0\n";
+    std::ofstream(path("ok.csv")) << "1,0,0,0\n2,1,0,0\n3,0,1,0\n";
+  }
+  CliRun r = run(clouds + " --coarse targets --source-targets " + path("ok.csv") + " --target-targets " + path("bad.csv"));
+  std::filesystem::remove(path("bad.csv"));
+  std::filesystem::remove(path("ok.csv"));
+  expect_error(r, {"bad.csv", "line 3", "y 'x'", "finite number"});
+
+  r = run(clouds + " --coarse targets --source-targets " + path("s.csv"));
+  expect_error(r, {"--coarse targets needs --source-targets and --target-targets"});
+  r = run(clouds + " --source-targets " + path("s.csv"));
+  expect_error(r, {"need --coarse targets"});
+  r = run(clouds + " --coarse targets --source-targets a.csv --target-targets b.csv --target-matching name");
+  expect_error(r, {"--target-matching", "expected id or geometry"});
+  r = run(clouds + " --coarse targets --source-targets " + path("missing.csv") + " --target-targets b.csv");
+  expect_error(r, {"missing.csv"});
+
+  // Two common ids only: the coarse stage fails (exit 3), result.json says why, nothing else written.
+  {
+    std::ofstream(path("s.csv")) << "1,0,0,0\n2,5,0,0\n3,0,5,0\n";
+    std::ofstream(path("t.csv")) << "1,0,0,0\n2,5,0,0\n4,0,5,0\n";
+  }
+  r = run(clouds + " --coarse targets --source-targets " + path("s.csv") + " --target-targets " + path("t.csv") +
+          " --aligned " + path("aligned.ply"));
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_EQ(r.err.rfind("error: coarse registration failed: 2 target pairs, at least 3 needed", 0), 0u) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(path("aligned.ply")));
+  std::ifstream in(path("result.json"));
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_FALSE(j["coarse"]["valid"].get<bool>());
+  EXPECT_FALSE(j.contains("T_target_source"));
+}
+
+// ---- georeg georef / georeg convert ------------------------------------------------------------
+
+#include "io/las.hpp"
+
+namespace {
+
+/// The georef / convert tests' inputs live beside the work dir, so outputs() sees only what georeg
+/// wrote. The drive: 10 Hz poses from 100.0 to 101.0 s heading due east at 10 m/s in UTM 32N (on
+/// the central meridian: convergence ~0, point scale k = 0.9996), level; position sigmas grow.
+/// Three PCD frames of 200 points with per-point time and intensity.
+class GeorefCli : public Cli {
+ protected:
+  static constexpr double kE0 = 500000.0, kN0 = 5400000.0, kU0 = 100.0, kK = 0.9996;
+  static constexpr int kFrames = 3, kPoints = 200;
+
+  void SetUp() override {
+    Cli::SetUp();
+    in_ = fs::path(dir_.string() + "_inputs");
+    fs::remove_all(in_);
+    fs::create_directories(in_ / "scans");
+    std::ofstream t(input("traj.csv"));
+    t << "# world: EPSG:32632\n# time: gps_week_seconds\n"
+      << "t_s,E_m,N_m,U_m,roll_deg,pitch_deg,heading_deg,sigma_E_m,sigma_N_m,sigma_U_m\n";
+    for (int k = 0; k <= 10; ++k)
+      t << 100.0 + 0.1 * k << "," << kE0 + k << ",5400000,100,0,0,90," << 0.01 + 0.001 * k << ",0.01,0.02\n";
+    t.close();
+    std::ofstream c(input("calib.yaml"));
+    c << "lever_arm_m: [0.1, 0.0, 1.5]\nlever_arm_sigma_m: 0.002\nboresight_deg: [0, 0, 0]\n";
+    c.close();
+    for (int f = 0; f < kFrames; ++f) georeg::io::write_point_cloud(input("scans/frame_" + std::to_string(f) + ".pcd"), frame(f));
+  }
+  void TearDown() override {
+    fs::remove_all(in_);
+    Cli::TearDown();
+  }
+
+  std::string input(const std::string& name) const { return (in_ / name).string(); }
+
+  static double point_time(int f, int j) { return 100.0 + 0.1 * f + 0.0004 * j; }
+  static Eigen::Vector3d scanner_point(int j) { return {5.0 + 0.05 * j, -3.0 + 0.01 * j, 0.5 - 0.002 * j}; }
+
+  static georeg::io::PointCloud frame(int f) {
+    georeg::io::PointCloud c;
+    for (int j = 0; j < kPoints; ++j) {
+      c.points.push_back(scanner_point(j));
+      c.time.push_back(point_time(f, j));
+      c.intensity.push_back(static_cast<float>(10 + j));
+      c.ring.push_back(static_cast<std::uint16_t>(j % 32));
+    }
+    return c;
+  }
+
+  /// Truth: body at (E0 + 10 (t - 100), N0, U0), axes = grid axes; horizontal offsets scaled by k.
+  static Eigen::Vector3d expected_world(double t_pose, int j) {
+    const Eigen::Vector3d offset = Eigen::Vector3d(0.1, 0.0, 1.5) + scanner_point(j);
+    return {kE0 + 10.0 * (t_pose - 100.0) + kK * offset.x(), kN0 + kK * offset.y(), kU0 + offset.z()};
+  }
+
+  std::string georef_args(const std::string& out) const {
+    return "georef --trajectory " + input("traj.csv") + " --scans " + input("scans") + " --calib " + input("calib.yaml") +
+           " --out " + out;
+  }
+
+  fs::path in_;
+};
+
+}  // namespace
+
+TEST_F(GeorefCli, GeorefWritesLasWithGpsTimeFramesAndUtmCrs) {
+  const CliRun r = run(georef_args(path("cloud.las")) + " --threads 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;  // no progress when stderr is not a terminal
+  for (const char* line : {"frames: 3\n", "points_in: 600\n", "points_written: 600\n", "world: EPSG:32632\n",
+                           "dropped: range 0, angle 0, no_pose 0, invalid 0, voxel 0\n",
+                           "time_span_s: 100.000000 100.279600 (0.279600 s)\n",
+                           "trajectory_sigma_horizontal_m: 0.0141 0.0164\n", "trajectory_sigma_vertical_m: 0.0200 0.0200\n"}) {
+    EXPECT_NE(r.out.find(line), std::string::npos) << "missing '" << line << "' in:\n" << r.out;
+  }
+  const georeg::io::LasFile las = georeg::io::read_las_file(path("cloud.las"));
+  EXPECT_EQ(las.header.version(), "1.4");
+  EXPECT_EQ(las.header.point_format, 6);
+  EXPECT_NE(georeg::io::las_wkt(las.header).value_or("").find("\"32632\""), std::string::npos);
+  ASSERT_EQ(las.points.size(), 600u);
+  double max_err = 0.0;
+  for (int f = 0; f < kFrames; ++f) {
+    for (int j = 0; j < kPoints; ++j) {
+      const georeg::io::LasPoint& p = las.points.records[f * kPoints + j];
+      const Eigen::Vector3d q(p.x * las.header.scale[0] + las.header.offset[0], p.y * las.header.scale[1] + las.header.offset[1],
+                              p.z * las.header.scale[2] + las.header.offset[2]);
+      max_err = std::max(max_err, (q - expected_world(point_time(f, j), j)).cwiseAbs().maxCoeff());
+      ASSERT_EQ(p.point_source_id, f);
+      ASSERT_EQ(p.gps_time, point_time(f, j));
+      ASSERT_EQ(p.intensity, 10 + j);
+    }
+  }
+  EXPECT_LT(max_err, 2e-4);  // 0.05 mm LAS rounding + convergence (~2e-6 rad over 10 m)
+
+  // One pose per frame: the last point of frame 0 lands 10 m/s x 0.0796 s behind.
+  const CliRun off = run(georef_args(path("off.las")) + " --deskew off --voxel 0.001");
+  ASSERT_EQ(off.exit_code, 0) << off.err;
+  const georeg::io::PointCloud c = georeg::io::read_las(path("off.las"));
+  ASSERT_EQ(c.size(), 600u);
+  EXPECT_NEAR(c.points[kPoints - 1].x(), expected_world(point_time(0, 0), kPoints - 1).x(), 2e-4);
+  EXPECT_NEAR(c.points[kPoints - 1].x() - expected_world(point_time(0, kPoints - 1), kPoints - 1).x(), -0.796, 2e-4);
+}
+
+TEST_F(GeorefCli, GeorefBadInputsFailWithOneErrorLine) {
+  {
+    std::ofstream c(input("bad_calib.yaml"));
+    c << "lever_arm_m: [0, 0, 1]\nboresight_deg: [0, 0, 0]\nboresite_deg: [1, 0, 0]\n";
+  }
+  CliRun r = run("georef --trajectory " + input("traj.csv") + " --scans " + input("scans") + " --calib " +
+                 input("bad_calib.yaml") + " --out " + path("cloud.las"));
+  EXPECT_EQ(r.exit_code, 1);
+  expect_error(r, {"bad_calib.yaml", "boresite_deg", "unknown key"});
+
+  r = run("georef --trajectory " + input("missing.csv") + " --scans " + input("scans") + " --calib " + input("calib.yaml") +
+          " --out " + path("cloud.las"));
+  EXPECT_EQ(r.exit_code, 1);
+  expect_error(r, {"missing.csv"});
+
+  r = run("georef --trajectory " + input("traj.csv") + " --scans " + input("scans/nope.pcd") + " --calib " +
+          input("calib.yaml") + " --out " + path("cloud.las"));
+  EXPECT_EQ(r.exit_code, 1);
+  expect_error(r, {"nope.pcd"});
+
+  // A frame without point times (and no --frame-times) fails after others were processed: still
+  // one line, and no LAS file.
+  georeg::io::PointCloud no_time = frame(0);
+  no_time.time.clear();
+  georeg::io::write_point_cloud(input("scans/frame_9_notime.pcd"), no_time);
+  r = run(georef_args(path("cloud.las")));
+  EXPECT_EQ(r.exit_code, 1);
+  expect_error(r, {"frame_9_notime.pcd", "--frame-times"});
+
+  // With --frame-times the same frame georeferences by azimuth.
+  {
+    std::ofstream t(input("times.txt"));
+    t << "100.0\n100.1\n100.2\n100.3\n";
+  }
+  r = run(georef_args(path("cloud.las")) + " --frame-times " + input("times.txt"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("frames: 4\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("points_written: 800\n"), std::string::npos) << r.out;
+}
+
+TEST_F(GeorefCli, ConvertKeepsWhatTheTargetHolds) {
+  const std::string pcd = input("scans/frame_1.pcd");
+  CliRun r = run("convert " + pcd + " " + path("a.las"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("200 points, dropped: ring\n"), std::string::npos) << r.out;
+  const georeg::io::PointCloud las = georeg::io::read_las(path("a.las"));
+  ASSERT_EQ(las.size(), 200u);
+  ASSERT_TRUE(las.has_time() && las.has_intensity());
+  for (int j = 0; j < kPoints; ++j) {
+    ASSERT_LE((las.points[j] - scanner_point(j)).cwiseAbs().maxCoeff(), 0.5e-4 + 1e-12);
+    ASSERT_EQ(las.time[j], point_time(1, j));
+    ASSERT_EQ(las.intensity[j], 10 + j);
+  }
+
+  r = run("convert " + path("a.las") + " " + path("b.ply"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("dropped: LAS record fields"), std::string::npos) << r.out;
+  const georeg::io::PointCloud ply = georeg::io::read_point_cloud(path("b.ply"));
+  ASSERT_EQ(ply.size(), 200u);
+  EXPECT_LE((ply.points[17] - las.points[17]).cwiseAbs().maxCoeff(), 1e-4);  // float32 when lossless to 0.1 mm
+  EXPECT_EQ(ply.time[17], las.time[17]);
+
+  r = run("convert " + path("a.las") + " " + path("c.las"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("200 points (LAS 1.4, point format 6), dropped: nothing"), std::string::npos) << r.out;
+  EXPECT_TRUE(georeg::io::read_las_file(path("c.las")).points.records ==
+              georeg::io::read_las_file(path("a.las")).points.records);
+  for (const char* f : {"a.las", "b.ply", "c.las"}) fs::remove(path(f));
+
+  r = run("convert " + input("missing.pcd") + " " + path("x.las"));
+  EXPECT_EQ(r.exit_code, 1);
+  expect_error(r, {"missing.pcd"});
+  r = run("convert " + pcd + " " + path("x.foo"));
+  EXPECT_EQ(r.exit_code, 1);
+  expect_error(r, {"x.foo", "unknown point-cloud file extension"});
 }

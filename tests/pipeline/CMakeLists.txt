@@ -1,1 +1,2 @@
 georeg_add_test(test_simulate_scene SOURCES test_simulate_scene.cpp LIBS georeg::pipeline)
+georeg_add_test(test_georeference SOURCES test_georeference.cpp LIBS georeg::pipeline)
