@@ -1,5 +1,6 @@
 add_library(georeg_io
   point_cloud.cpp
+  distributions.cpp
   atomic_file.cpp
   point_cloud_io.cpp
   matrix_text.cpp
@@ -22,6 +23,7 @@ add_library(georeg_io
   text_parse.cpp
   uos_3d.cpp
   xyz_text.cpp
+  yaml_reader.cpp
   sensor_csv.cpp
   target_csv.cpp
 )

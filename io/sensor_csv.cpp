@@ -3,8 +3,8 @@
 #include "io/error.hpp"
 #include "io/file_buffer.hpp"
 #include "io/text_parse.hpp"
+#include "io/yaml_reader.hpp"
 
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
@@ -105,27 +105,9 @@ void SensorCsvMap::validate() const {
 
 namespace {
 
-struct YamlCtx {
-  const std::string& path;
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& problem) const {
-    const YAML::Mark m = n.Mark();
-    const std::string where = m.line >= 0 ? "line " + std::to_string(m.line + 1) + ", key '" + key + "'" : "key '" + key + "'";
-    throw InputError(path, where, problem);
-  }
-  // Unknown keys are errors: a misspelt "unti:" must not silently leave a quantity unconverted.
-  void keys(const YAML::Node& n, const std::string& where, std::initializer_list<const char*> allowed) const {
-    if (!n.IsMap()) fail(n, where, "expected a mapping");
-    for (const auto& kv : n) {
-      const std::string k = kv.first.as<std::string>();
-      bool ok = false;
-      for (const char* a : allowed) ok = ok || k == a;
-      if (!ok) {
-        std::string list;
-        for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        fail(kv.first, where.empty() ? k : where + "." + k, "unknown key, expected one of: " + list);
-      }
-    }
-  }
+/// Column maps: the key-checked reader plus the two shapes only maps have.
+struct YamlCtx : YamlReader {
+  using YamlReader::YamlReader;
   std::string scalar(const YAML::Node& n, const std::string& key) const {
     if (!n.IsScalar()) fail(n, key, "expected a single value");
     return n.as<std::string>();
@@ -144,14 +126,8 @@ struct YamlCtx {
 }  // namespace
 
 SensorCsvMap load_sensor_csv_map(const std::string& yaml_path) {
-  const std::string text = read_file_bytes(yaml_path, "a sensor CSV column map (YAML)");
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(yaml_path, "line " + std::to_string(e.mark.line + 1), "YAML syntax error: " + e.msg);
-  }
-  const YamlCtx y{yaml_path};
+  const YamlCtx y(yaml_path);
+  const YAML::Node root = y.load("a sensor CSV column map (YAML)");
   SensorCsvMap map;
   try {
     y.keys(root, "", {"time", "gyro", "accel", "odometer", "scalars"});

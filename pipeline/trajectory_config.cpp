@@ -1,6 +1,7 @@
 #include "pipeline/trajectory_config.hpp"
 
 #include "io/error.hpp"
+#include "io/yaml_reader.hpp"
 #include "pipeline/sensor_calibration.hpp"
 #include "pipeline/sensor_streams.hpp"
 
@@ -8,7 +9,6 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -18,86 +18,6 @@ namespace fs = std::filesystem;
 namespace tj = georeg::trajectory;
 
 namespace {
-
-/// Key-checked access to the YAML tree; every error names the file, the line and the key path.
-class Reader {
- public:
-  explicit Reader(std::string path) : path_(std::move(path)) {}
-
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& problem) const {
-    const YAML::Mark m = n.Mark();
-    throw io::InputError(path_, m.line >= 0 ? "line " + std::to_string(m.line + 1) : "", "key '" + key + "': " + problem);
-  }
-
-  void keys(const YAML::Node& n, const std::string& where, std::initializer_list<const char*> allowed) const {
-    if (!n.IsMap()) fail(n, where, "expected a mapping");
-    for (const auto& kv : n) {
-      const std::string k = kv.first.as<std::string>();
-      bool ok = false;
-      for (const char* a : allowed) ok = ok || k == a;
-      if (!ok) {
-        std::string list;
-        for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-        fail(kv.first, join(where, k), "unknown key (expected one of: " + list + ")");
-      }
-    }
-  }
-
-  static std::string join(const std::string& where, const std::string& k) { return where.empty() ? k : where + "." + k; }
-
-  double number(const YAML::Node& parent, const std::string& where, const char* k, double fallback) const {
-    const YAML::Node n = parent[k];
-    if (!n) return fallback;
-    return as_number(n, join(where, k));
-  }
-  double required_number(const YAML::Node& parent, const std::string& where, const char* k) const {
-    const YAML::Node n = parent[k];
-    if (!n) fail(parent, join(where, k), "missing (required)");
-    return as_number(n, join(where, k));
-  }
-  double as_number(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar()) fail(n, key, "expected a number");
-    try {
-      const double v = n.as<double>();
-      if (!std::isfinite(v)) fail(n, key, "not finite");
-      return v;
-    } catch (const YAML::Exception&) {
-      fail(n, key, "expected a number, got '" + n.Scalar() + "'");
-    }
-  }
-  std::string text(const YAML::Node& parent, const std::string& where, const char* k, bool required,
-                   const std::string& fallback = "") const {
-    const YAML::Node n = parent[k];
-    if (!n) {
-      if (required) fail(parent, join(where, k), "missing (required)");
-      return fallback;
-    }
-    if (!n.IsScalar()) fail(n, join(where, k), "expected a text value");
-    return n.Scalar();
-  }
-  Eigen::Vector3d vector3(const YAML::Node& parent, const std::string& where, const char* k, bool required,
-                          const Eigen::Vector3d& fallback = Eigen::Vector3d::Zero()) const {
-    const YAML::Node n = parent[k];
-    if (!n) {
-      if (required) fail(parent, join(where, k), "missing (required; three numbers [x, y, z])");
-      return fallback;
-    }
-    if (!n.IsSequence() || n.size() != 3) fail(n, join(where, k), "expected three numbers [x, y, z]");
-    return {as_number(n[0], join(where, k)), as_number(n[1], join(where, k)), as_number(n[2], join(where, k))};
-  }
-  bool flag(const YAML::Node& parent, const std::string& where, const char* k, bool fallback) const {
-    const YAML::Node n = parent[k];
-    if (!n) return fallback;
-    try {
-      return n.as<bool>();
-    } catch (const YAML::Exception&) {
-      fail(n, join(where, k), "expected true or false");
-    }
-  }
-
- private:
-  std::string path_;
-};
 
 /// "a.b.c=value": sets root[a][b][c] to the YAML value.
 void apply_override(YAML::Node& root, const std::string& assignment, const std::string& path) {
@@ -146,7 +66,7 @@ std::string expand_env(const std::string& text, const std::string& path) {
   return out;
 }
 
-tj::TimeScale parse_time_scale(const std::string& s, const Reader& r, const YAML::Node& n) {
+tj::TimeScale parse_time_scale(const std::string& s, const io::YamlReader& r, const YAML::Node& n) {
   if (s == "relative") return tj::TimeScale::Relative;
   if (s == "unix") return tj::TimeScale::Unix;
   if (s == "gps_week_seconds") return tj::TimeScale::GpsWeekSeconds;
@@ -157,20 +77,11 @@ tj::TimeScale parse_time_scale(const std::string& s, const Reader& r, const YAML
 }  // namespace
 
 TrajectoryConfig load_trajectory_config(const std::string& yaml_path, const std::vector<std::string>& overrides) {
-  std::ifstream in(yaml_path);
-  if (!in) throw io::InputError(yaml_path, "", "cannot open the configuration file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  YAML::Node root;
-  try {
-    root = YAML::Load(buffer.str());
-  } catch (const YAML::Exception& e) {
-    throw io::InputError(yaml_path, "line " + std::to_string(e.mark.line + 1), "YAML syntax error: " + e.msg);
-  }
+  const io::YamlReader r(yaml_path);
+  YAML::Node root = r.load("a trajectory configuration (YAML)");
   if (!root.IsMap()) throw io::InputError(yaml_path, "", "expected a mapping at the top level");
   for (const std::string& o : overrides) apply_override(root, o, yaml_path);
 
-  const Reader r(yaml_path);
   r.keys(root, "", {"model", "data_root", "time_scale", "imu", "odometer", "gnss", "tests"});
   // Every key is checked before any stream is read: a typo fails fast, naming the key.
   const YAML::Node imu = root["imu"];

@@ -23,9 +23,9 @@ add_library(georeg_registration
 add_library(georeg::registration ALIAS georeg_registration)
 target_include_directories(georeg_registration PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(georeg_registration PUBLIC georeg::io Eigen3::Eigen PRIVATE nanoflann::nanoflann OpenMP::OpenMP_CXX)
-# Ceres for the target adjustment (target_alignment.cpp, its only user); trajectory for the normal and chi^2 quantiles of its tests.
+# Ceres for the target adjustment (target_alignment.cpp, its only user).
 find_package(Ceres REQUIRED)
-target_link_libraries(georeg_registration PRIVATE Ceres::ceres georeg::trajectory)
+target_link_libraries(georeg_registration PRIVATE Ceres::ceres)
 # OpenCV (no CMake config shipped by the distro packages) for checkerboard_target.cpp only.
 find_path(GEOREG_OPENCV_INCLUDE opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
 find_library(GEOREG_OPENCV_CORE opencv_core REQUIRED)

@@ -2,7 +2,7 @@
 
 #include "registration/lie.hpp"
 #include "registration/rigid_fit.hpp"
-#include "trajectory/distributions.hpp"
+#include "io/distributions.hpp"
 
 #include <ceres/ceres.h>
 #include <ceres/gradient_checker.h>
@@ -262,7 +262,7 @@ TargetAlignmentResult align_targets(const std::vector<TargetPair>& pairs, const 
   }
   res.covariance = Eigen::MatrixXd::Zero(u, u);
   res.covariance_a_posteriori = Eigen::MatrixXd::Zero(u, u);
-  res.w_critical = options.alpha_w > 0.0 ? trajectory::normal_quantile(1.0 - options.alpha_w / 2.0) : 0.0;
+  res.w_critical = options.alpha_w > 0.0 ? io::normal_quantile(1.0 - options.alpha_w / 2.0) : 0.0;
   if (pairs.size() < 3) {
     res.message = std::to_string(pairs.size()) + " target pairs, at least 3 needed";
     return res;
@@ -342,8 +342,8 @@ TargetAlignmentResult align_targets(const std::vector<TargetPair>& pairs, const 
     res.covariance = Qxx;
     res.covariance_a_posteriori = res.sigma0 * res.sigma0 * Qxx;
     if (res.redundancy > 0) {
-      res.global_lower = trajectory::chi_square_quantile(options.alpha_global / 2.0, res.redundancy);
-      res.global_upper = trajectory::chi_square_quantile(1.0 - options.alpha_global / 2.0, res.redundancy);
+      res.global_lower = io::chi_square_quantile(options.alpha_global / 2.0, res.redundancy);
+      res.global_upper = io::chi_square_quantile(1.0 - options.alpha_global / 2.0, res.redundancy);
       res.global_test_passed = res.vtpv >= res.global_lower && res.vtpv <= res.global_upper;
     } else {
       res.global_lower = res.global_upper = 0.0;

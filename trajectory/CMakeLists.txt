@@ -17,7 +17,6 @@ endif()
 
 add_library(georeg_trajectory
   baseline_calibration.cpp
-  distributions.cpp
   earth_model.cpp
   evaluate.cpp
   geodesy.cpp

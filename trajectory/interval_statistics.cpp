@@ -1,7 +1,7 @@
 #include "trajectory/interval_statistics.hpp"
 
 #include "io/atomic_file.hpp"
-#include "trajectory/distributions.hpp"
+#include "io/distributions.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -47,7 +47,7 @@ void summarise(std::vector<double>& values, const std::vector<double>& weights, 
   s.std_dev = std::sqrt(ss / static_cast<double>(n - 1));
   const double se = s.std_dev / std::sqrt(static_cast<double>(n));
   const double p = 0.5 + 0.5 * confidence;
-  const double z = normal_quantile(p), t = student_t_quantile(p, static_cast<double>(n - 1));
+  const double z = io::normal_quantile(p), t = io::student_t_quantile(p, static_cast<double>(n - 1));
   s.ci_normal_low = s.mean - z * se;
   s.ci_normal_high = s.mean + z * se;
   s.ci_t_low = s.mean - t * se;

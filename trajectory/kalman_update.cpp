@@ -1,6 +1,6 @@
 #include "trajectory/kalman_update.hpp"
 
-#include "trajectory/distributions.hpp"
+#include "io/distributions.hpp"
 
 #include <Eigen/Cholesky>
 
@@ -20,7 +20,7 @@ double cached_chi_square_quantile(double p, std::size_t dof) {
   thread_local std::map<std::pair<double, std::size_t>, double> cache;
   const auto key = std::make_pair(p, dof);
   auto it = cache.find(key);
-  if (it == cache.end()) it = cache.emplace(key, chi_square_quantile(p, static_cast<double>(dof))).first;
+  if (it == cache.end()) it = cache.emplace(key, io::chi_square_quantile(p, static_cast<double>(dof))).first;
   return it->second;
 }
 
@@ -28,7 +28,7 @@ double cached_lambda0(double alpha, double power) {
   thread_local std::map<std::pair<double, double>, double> cache;
   const auto key = std::make_pair(alpha, power);
   auto it = cache.find(key);
-  if (it == cache.end()) it = cache.emplace(key, noncentrality_for_power(alpha, power, 1.0)).first;
+  if (it == cache.end()) it = cache.emplace(key, io::noncentrality_for_power(alpha, power, 1.0)).first;
   return it->second;
 }
 
@@ -84,7 +84,7 @@ UpdateTest tested_update(Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<Eigen::Matrix
 
   UpdateTest t;
   t.num_observations = static_cast<std::size_t>(n);
-  t.w_critical = normal_quantile(1.0 - 0.5 * levels.alpha_local);
+  t.w_critical = io::normal_quantile(1.0 - 0.5 * levels.alpha_local);
   t.excluded.assign(t.num_observations, false);
 
   std::vector<Eigen::Index> keep(static_cast<std::size_t>(n));

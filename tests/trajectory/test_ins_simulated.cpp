@@ -3,7 +3,7 @@
 // values, and on clean data the global test rejects about alpha of the updates.
 
 #include "test_data.hpp"
-#include "trajectory/distributions.hpp"
+#include "io/distributions.hpp"
 #include "trajectory/ins_filter.hpp"
 #include "trajectory/ins_smoother.hpp"
 #include "trajectory/simulate.hpp"
@@ -15,6 +15,7 @@
 #include <limits>
 
 using namespace georeg::trajectory;
+namespace io = georeg::io;
 namespace ins = georeg::trajectory::ins;
 
 namespace {
@@ -133,7 +134,7 @@ TEST_P(InsSimulated, CovarianceTellsTheTruthAndTestsRejectAboutAlpha) {
                 c.gnss_updates);
   }
   // Average NEES of 9 states over kRuns runs: within the two-sided 95 % band of chi^2(9 kRuns) / kRuns.
-  const double lo = chi_square_quantile(0.025, 9.0 * kRuns) / kRuns, hi = chi_square_quantile(0.975, 9.0 * kRuns) / kRuns;
+  const double lo = io::chi_square_quantile(0.025, 9.0 * kRuns) / kRuns, hi = io::chi_square_quantile(0.975, 9.0 * kRuns) / kRuns;
   RecordProperty("mean_nees", std::to_string(nees));
   RecordProperty("nees_band", std::to_string(lo) + " .. " + std::to_string(hi));
   std::printf("%s: mean NEES %.2f, 95 %% band %.2f .. %.2f\n", k.name, nees, lo, hi);

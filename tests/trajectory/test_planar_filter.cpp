@@ -9,7 +9,7 @@
 #include "trajectory/pose_trajectory_io.hpp"
 #include "pipeline/sensor_calibration.hpp"
 #include "test_data.hpp"
-#include "trajectory/distributions.hpp"
+#include "io/distributions.hpp"
 #include "trajectory/geodesy.hpp"
 #include "trajectory/planar_filter.hpp"
 
@@ -22,6 +22,7 @@
 #include <random>
 
 using namespace georeg::trajectory;
+namespace io = georeg::io;
 namespace pl = georeg::pipeline;
 
 namespace {
@@ -187,7 +188,7 @@ TEST(PlanarFilter, SimulatedDrivesAreConsistent) {
     const SimFigures f = simulate(c.kind, c.noise, c.omega0, runs, 60.0);
     const double m = c.kind == PlanarModelKind::StraightLine ? 4.0 : 5.0;
     // Average of `runs` independent NEES ~ chi^2(runs * m) / runs.
-    const double lo = chi_square_quantile(0.025, runs * m) / runs, hi = chi_square_quantile(0.975, runs * m) / runs;
+    const double lo = io::chi_square_quantile(0.025, runs * m) / runs, hi = io::chi_square_quantile(0.975, runs * m) / runs;
     // Binomial 99 % band of the rejection count around alpha (normal approximation, n alpha ~ 100+).
     const double alpha = TestLevels{}.alpha_global, n = static_cast<double>(f.updates);
     const double half = 2.576 * std::sqrt(n * alpha * (1.0 - alpha));

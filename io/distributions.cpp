@@ -1,4 +1,4 @@
-#include "trajectory/distributions.hpp"
+#include "io/distributions.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace georeg::trajectory {
+namespace georeg::io {
 
 namespace {
 void require_probability(double p, const char* where) {
@@ -249,4 +249,4 @@ double noncentrality_for_power(double alpha, double power, double dof) {
   return 0.5 * (lo + hi);
 }
 
-}  // namespace georeg::trajectory
+}  // namespace georeg::io

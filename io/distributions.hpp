@@ -1,12 +1,14 @@
 #pragma once
 // Quantiles of the distributions the statistical tests and confidence intervals need: standard
-// normal and Student-t. Written here because no Debian library in the build provides them (Boost
-// is not a dependency). Student-t via the regularised incomplete beta function I_x(a, b), evaluated
+// normal, Student-t and chi-square (also the non-centrality of Baarda's B-method). Written here
+// because no Debian library in the build provides them (Boost is not a dependency); in io, the
+// module every other builds on, because trajectory (filter tests) and registration (target
+// adjustment) both test with them. Student-t via the regularised incomplete beta function I_x(a, b), evaluated
 // by its continued fraction (Lentz's method; Press et al., Numerical Recipes, 3rd ed., sec. 6.4),
 // and inverted by safeguarded bisection-Newton; the normal quantile by Acklam's rational
 // approximation refined with one Halley step on erfc (relative error < 1e-15).
 
-namespace georeg::trajectory {
+namespace georeg::io {
 
 /// Phi^-1(p) for 0 < p < 1. Throws std::invalid_argument otherwise.
 double normal_quantile(double p);
@@ -30,4 +32,4 @@ double chi_square_quantile(double p, double dof);
 /// probability `power` (Baarda's B-method: 1-D gives lambda0 = 17.07 for alpha 0.001, power 0.80).
 double noncentrality_for_power(double alpha, double power, double dof);
 
-}  // namespace georeg::trajectory
+}  // namespace georeg::io
