@@ -33,3 +33,4 @@ target_link_libraries(georeg_bench PRIVATE ${PCL_LIBRARIES} Open3D::Open3D)
 # SSE cross products); they point into system headers, not at this project's code.
 set_source_files_properties(peer_pcl.cpp PROPERTIES
   COMPILE_OPTIONS "-Wno-maybe-uninitialized;-Wno-array-bounds")
+include(${CMAKE_CURRENT_SOURCE_DIR}/coarse.cmake)  # georeg_bench_coarse
