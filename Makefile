@@ -28,6 +28,7 @@ bench: bench-deps configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS) --target georeg_bench georeg_bench_trajectory
 	@$(BUILD_DIR)/bench/georeg_bench_trajectory
 	@$(BUILD_DIR)/bench/georeg_bench --data $(GEOREG_DATA)
+	@cmake --build $(BUILD_DIR) -j $(JOBS) --target georeg_bench_las && $(BUILD_DIR)/bench/georeg_bench_las
 	@cmake --build $(BUILD_DIR) -j $(JOBS) --target georeg_bench_coarse && $(BUILD_DIR)/bench/georeg_bench_coarse --data $(GEOREG_DATA)
 
 demo: build

@@ -5,6 +5,7 @@
 // the figures are absolute, with the sample rate they correspond to.
 
 #include "trajectory/ins_filter.hpp"
+#include "trajectory/ins_simulation.hpp"
 #include "trajectory/ins_smoother.hpp"
 #include "trajectory/simulate.hpp"
 
@@ -24,13 +25,7 @@ int main() {
   const SimulatedDrive d = simulate_drive(sim);
   const double sim_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_sim).count();
 
-  InsInputs in;
-  for (std::size_t i = 0; i < d.imu.gyro_radps.size(); ++i)
-    in.imu.push_back({d.imu.gyro_radps.t_s[i], d.imu.gyro_radps.values[i], d.imu.accel_mps2.values[i]});
-  for (std::size_t i = 0; i < d.odometer.speed_mps.size(); ++i)
-    in.odometer.push_back({d.odometer.speed_mps.t_s[i], d.odometer.speed_mps.values[i](0)});
-  const Eigen::Vector3d sigma(d.gnss.sigma_h_m, d.gnss.sigma_h_m, d.gnss.sigma_v_m);
-  for (std::size_t i = 0; i < d.gnss.antenna_t.size(); ++i) in.gnss.push_back({d.gnss.antenna_t.t_s[i], d.gnss.antenna_t.values[i], sigma});
+  const InsInputs in = ins_inputs(d);
   InsOptions o;
   o.initial_lever_arm_sigma_m = 2.0;
 

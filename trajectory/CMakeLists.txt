@@ -23,6 +23,7 @@ add_library(georeg_trajectory
   interval_statistics.cpp
   interpolation.cpp
   ins_filter.cpp
+  ins_simulation.cpp
   ins_output.cpp
   ins_smoother.cpp
   ins_state.cpp

@@ -26,6 +26,7 @@
 #include "pipeline/simulate_scene.hpp"
 #include "trajectory/ins_filter.hpp"
 #include "trajectory/ins_output.hpp"
+#include "trajectory/ins_simulation.hpp"
 #include "trajectory/ins_smoother.hpp"
 #include "trajectory/navigation_solution.hpp"
 #include "trajectory/simulate.hpp"
@@ -89,21 +90,7 @@ SimulationOptions drive_options(const ImuGrade& grade, std::uint64_t seed) {
 
 /// As tests/trajectory/test_ins_simulated.cpp: the filter states the simulated sensors' noise.
 InsOptions filter_options(const SimulatedDrive& d, bool calibrated) {
-  const ImuGrade& g = d.options.imu.grade;
-  InsOptions o;
-  o.gyro_noise_rad_per_sqrt_s = std::max(g.gyro.noise_density, 1e-7);
-  o.accel_noise_mps2_per_sqrt_hz = std::max(g.accel.noise_density, 1e-6);
-  o.gyro_bias_walk = std::max(g.gyro.bias_random_walk, 1e-9);
-  o.accel_bias_walk = std::max(g.accel.bias_random_walk, 1e-8);
-  o.initial_gyro_bias_sigma = g.gyro.bias_sigma;
-  o.initial_accel_bias_sigma = g.accel.bias_sigma;
-  o.odometer_sigma_mps = d.options.odometer.noise_sigma_mps;
-  o.nhc_sigma_mps = 0.02;
-  o.initial_odometer_scale_sigma = 0.01;
-  o.initial_lever_arm_sigma_m = 2.0;
-  o.initial_gnss_latency_sigma_s = 0.05;
-  o.initial_mount_sigma_rad = 0.02;
-  o.initial_heading_sigma_rad = 0.05;
+  InsOptions o = ins_options_for(d);
   if (calibrated) {
     o.gnss_lever_arm_m = d.gnss.lever_arm_body;  // the simulated antenna lever arm, as surveyed
     o.initial_lever_arm_sigma_m = 0.005;
@@ -111,18 +98,6 @@ InsOptions filter_options(const SimulatedDrive& d, bool calibrated) {
     o.initial_mount_sigma_rad = 0.001;
   }
   return o;
-}
-
-InsInputs filter_inputs(const SimulatedDrive& d) {
-  InsInputs in;
-  for (std::size_t i = 0; i < d.imu.gyro_radps.size(); ++i)
-    in.imu.push_back({d.imu.gyro_radps.t_s[i], d.imu.gyro_radps.values[i], d.imu.accel_mps2.values[i]});
-  for (std::size_t i = 0; i < d.odometer.speed_mps.size(); ++i)
-    in.odometer.push_back({d.odometer.speed_mps.t_s[i], d.odometer.speed_mps.values[i](0)});
-  const Eigen::Vector3d sigma(d.gnss.sigma_h_m, d.gnss.sigma_h_m, d.gnss.sigma_v_m);
-  for (std::size_t i = 0; i < d.gnss.antenna_t.size(); ++i)
-    in.gnss.push_back({d.gnss.antenna_t.t_s[i], d.gnss.antenna_t.values[i], sigma});
-  return in;
 }
 
 Eigen::Isometry3d pose(const PathState& s) {
@@ -174,7 +149,7 @@ TEST_P(GeoreferenceWithFilter, PointErrorsWithinThreeSigmaOfTrajectorySigmas) {
   const Case& k = GetParam();
   const SimulatedDrive d = simulate_drive(drive_options(k.grade, k.seed));
   const InsOptions o = filter_options(d, k.calibrated);
-  InsSolution s = run_ins_filter(filter_inputs(d), o, TangentFrame(d.options.path.origin));
+  InsSolution s = run_ins_filter(ins_inputs(d), o, TangentFrame(d.options.path.origin));
   smooth_ins(s, o);
   const PoseTrajectory traj = to_pose_trajectory(to_navigation_solution(s, TimeScale::Relative));
   ASSERT_TRUE(traj.has_attitude);

@@ -5,6 +5,7 @@
 #include "test_data.hpp"
 #include "io/distributions.hpp"
 #include "trajectory/ins_filter.hpp"
+#include "trajectory/ins_simulation.hpp"
 #include "trajectory/ins_smoother.hpp"
 #include "trajectory/simulate.hpp"
 
@@ -38,38 +39,6 @@ SimulationOptions drive_options(const ImuGrade& grade, std::uint64_t seed, PathS
   return o;
 }
 
-/// Filter options that state the simulated sensors' noise (a consistent filter must then be honest).
-InsOptions filter_options(const SimulatedDrive& d) {
-  const ImuGrade& g = d.options.imu.grade;
-  InsOptions o;
-  o.gyro_noise_rad_per_sqrt_s = std::max(g.gyro.noise_density, 1e-7);
-  o.accel_noise_mps2_per_sqrt_hz = std::max(g.accel.noise_density, 1e-6);
-  o.gyro_bias_walk = std::max(g.gyro.bias_random_walk, 1e-9);
-  o.accel_bias_walk = std::max(g.accel.bias_random_walk, 1e-8);
-  o.initial_gyro_bias_sigma = g.gyro.bias_sigma;
-  o.initial_accel_bias_sigma = g.accel.bias_sigma;
-  o.odometer_sigma_mps = d.options.odometer.noise_sigma_mps;
-  o.nhc_sigma_mps = 0.02;
-  o.initial_odometer_scale_sigma = 0.01;
-  o.initial_lever_arm_sigma_m = 2.0;       // true lever arm (0, 0, 1.5) m, estimated from zero
-  o.initial_gnss_latency_sigma_s = 0.05;   // true latency 0
-  o.initial_mount_sigma_rad = 0.02;
-  o.initial_heading_sigma_rad = 0.05;
-  return o;
-}
-
-InsInputs filter_inputs(const SimulatedDrive& d) {
-  InsInputs in;
-  for (std::size_t i = 0; i < d.imu.gyro_radps.size(); ++i)
-    in.imu.push_back({d.imu.gyro_radps.t_s[i], d.imu.gyro_radps.values[i], d.imu.accel_mps2.values[i]});
-  for (std::size_t i = 0; i < d.odometer.speed_mps.size(); ++i)
-    in.odometer.push_back({d.odometer.speed_mps.t_s[i], d.odometer.speed_mps.values[i](0)});
-  const Eigen::Vector3d sigma(d.gnss.sigma_h_m, d.gnss.sigma_h_m, d.gnss.sigma_v_m);
-  for (std::size_t i = 0; i < d.gnss.antenna_t.size(); ++i)
-    in.gnss.push_back({d.gnss.antenna_t.t_s[i], d.gnss.antenna_t.values[i], sigma});
-  return in;
-}
-
 struct Consistency {
   double mean_nees = 0.0;   ///< time-averaged NEES of position, velocity, attitude (9 dof)
   double gyro_bias_z_error_sigmas = 0.0, odometer_scale_error_sigmas = 0.0;
@@ -77,8 +46,8 @@ struct Consistency {
 };
 
 Consistency check_run(const SimulatedDrive& d, bool smooth) {
-  const InsOptions o = filter_options(d);
-  InsSolution s = run_ins_filter(filter_inputs(d), o, TangentFrame(d.options.path.origin));
+  const InsOptions o = ins_options_for(d);
+  InsSolution s = run_ins_filter(ins_inputs(d), o, TangentFrame(d.options.path.origin));
   if (smooth) smooth_ins(s, o);
   const ReferencePath path(d.options.path);
   Consistency c;
@@ -156,14 +125,14 @@ TEST(InsStreams, GapsAndTimeGoingBackwardsAreReportedAndHandled) {
   SimulationOptions sim = drive_options(ImuGrade::consumer(), 7, PathShape::UrbanGrid);
   sim.path.duration_s = 180.0;
   const SimulatedDrive d = simulate_drive(sim);
-  InsInputs in = filter_inputs(d);
+  InsInputs in = ins_inputs(d);
   const std::size_t n_imu = in.imu.size();
   std::swap(in.imu[20000], in.imu[20001]);                               // one step back in time
   in.imu.erase(in.imu.begin() + 25000, in.imu.begin() + 25100);          // a 0.5 s gap
   in.gnss.insert(in.gnss.begin() + 60, in.gnss[50]);                     // a stale fix out of order
   in.odometer.insert(in.odometer.begin() + 900, in.odometer[800]);       // a stale speed
   in.imu[30000].t_s = std::numeric_limits<double>::quiet_NaN();          // a broken time stamp
-  const InsOptions o = filter_options(d);
+  const InsOptions o = ins_options_for(d);
   InsSolution s = run_ins_filter(in, o, TangentFrame(d.options.path.origin));
   EXPECT_EQ(s.imu_samples_dropped, 2u);  // the sample after the swap, and the NaN time
   EXPECT_EQ(s.imu_gaps, 1u);
