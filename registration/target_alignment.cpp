@@ -12,6 +12,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -136,9 +137,41 @@ Estimate closed_form(const Reduced& r, bool with_scale) {
   return e;
 }
 
+/// A start a gross error cannot pull: the closed form on all active pairs and on every subset
+/// leaving one out, scored on all active pairs by the truncated sum of whitened squared
+/// misclosures (each capped at c^2), the best kept; returned in the coordinates of `full`. One
+/// wrong correspondence among n >= 4 is thus left out of the start that wins.
+Estimate robust_start(const std::vector<TargetPair>& pairs, const std::vector<std::size_t>& active, const Reduced& full,
+                      bool with_scale, double c) {
+  Estimate best;
+  double best_score = std::numeric_limits<double>::infinity();
+  for (std::size_t skip = 0; skip <= active.size(); ++skip) {  // skip == size: none left out
+    std::vector<std::size_t> subset;
+    for (std::size_t k = 0; k < active.size(); ++k)
+      if (k != skip) subset.push_back(active[k]);
+    if (subset.size() < 3) continue;
+    const Reduced r = reduce(pairs, subset);
+    const Estimate e = closed_form(r, with_scale);
+    if (!e.usable) continue;
+    const Eigen::Vector3d t_abs = e.t + r.b0 - e.s * e.R * r.a0;  // b = s R a + t_abs
+    double score = 0.0;
+    for (std::size_t i : active) {
+      const Eigen::Vector3d v = pairs[i].target.centre - (e.s * e.R * pairs[i].source.centre + t_abs);
+      score += std::min((sqrt_information(misclosure_covariance(pairs[i], e.R, e.s)) * v).squaredNorm(), c * c);
+    }
+    if (score < best_score) {
+      best_score = score;
+      best = e;
+      best.t = t_abs - full.b0 + e.s * e.R * full.a0;
+    }
+  }
+  return best;
+}
+
 /// Weighted least squares on the reduced pairs with Ceres, re-propagating Sigma_f at each round's
 /// estimate until the increment vanishes.
-Estimate adjust(const std::vector<TargetPair>& pairs, const Reduced& r, Estimate e, const TargetAlignmentOptions& o) {
+Estimate adjust(const std::vector<TargetPair>& pairs, const Reduced& r, Estimate e, const TargetAlignmentOptions& o,
+               double cauchy_scale = 0.0) {
   for (int round = 0; round < o.max_reweightings; ++round) {
     double dtheta[3] = {0.0, 0.0, 0.0};
     double t[3] = {e.t.x(), e.t.y(), e.t.z()};
@@ -147,7 +180,9 @@ Estimate adjust(const std::vector<TargetPair>& pairs, const Reduced& r, Estimate
     ceres::Problem problem(problem_options);
     for (std::size_t k = 0; k < r.a.size(); ++k) {
       const Eigen::Matrix3d S = sqrt_information(misclosure_covariance(pairs[r.index[k]], e.R, e.s));
-      problem.AddResidualBlock(TargetCost::create(e.R * r.a[k], r.b[k], S), nullptr, dtheta, t, s);
+      // Cauchy loss (scale in whitened units) for the robust first round; owned by the problem.
+      ceres::LossFunction* loss = cauchy_scale > 0.0 ? new ceres::CauchyLoss(cauchy_scale) : nullptr;
+      problem.AddResidualBlock(TargetCost::create(e.R * r.a[k], r.b[k], S), loss, dtheta, t, s);
     }
     if (!o.estimate_scale) problem.SetParameterBlockConstant(s);
     ceres::Solver::Options options;
@@ -271,16 +306,24 @@ TargetAlignmentResult align_targets(const std::vector<TargetPair>& pairs, const 
   std::vector<std::size_t> active(pairs.size());
   for (std::size_t i = 0; i < pairs.size(); ++i) active[i] = i;
 
+  // Robust rounds first: least squares is pulled by a gross outlier (a wrong correspondence
+  // metres off) until the largest standardised residual lands on a good target (swamping), more so
+  // with the unequal covariances real detections have. While `robust`, the estimate starts from
+  // the best leave-one-out closed form and uses a Cauchy loss, so the w-tests computed at it point
+  // at the outlier; once a robust round finds no outlier, plain least squares takes over and the
+  // final estimate, covariance and tests are the ordinary adjustment's.
+  bool robust = options.alpha_w > 0.0 && active.size() >= 4;
   for (int round = 0;; ++round) {
     res.rounds = round + 1;
     const Reduced r = reduce(pairs, active);
-    Estimate e = closed_form(r, options.estimate_scale);
+    Estimate e = robust ? robust_start(pairs, active, r, options.estimate_scale, res.w_critical)
+                        : closed_form(r, options.estimate_scale);
     if (!e.usable) {
       res.valid = false;
       res.message = "closed-form fit failed (no positive weight)";
       return res;
     }
-    e = adjust(pairs, r, e, options);
+    e = adjust(pairs, r, e, options, robust ? res.w_critical : 0.0);
     res.solver_iterations += e.iterations;
     if (!e.usable) {
       res.valid = false;
@@ -371,12 +414,15 @@ TargetAlignmentResult align_targets(const std::vector<TargetPair>& pairs, const 
         }
       }
     }
-    if (wmax <= res.w_critical) break;
     const bool may_exclude =
         static_cast<int>(active.size()) - 1 >= options.min_targets &&
         (options.max_excluded < 0 || static_cast<int>(res.excluded.size()) < options.max_excluded);
-    if (!may_exclude) {
-      res.outliers_remaining = true;
+    if (wmax <= res.w_critical || !may_exclude) {
+      if (robust) {  // the same active set once more, by plain least squares
+        robust = false;
+        continue;
+      }
+      res.outliers_remaining = wmax > res.w_critical;
       break;
     }
     ExcludedTarget x;

@@ -5,3 +5,4 @@ georeg_add_test(test_lidar_odometry SOURCES test_lidar_odometry.cpp LIBS georeg:
 georeg_add_test(test_target_alignment SOURCES test_target_alignment.cpp LIBS georeg::registration georeg::io georeg::pipeline)
 georeg_add_test(test_target_detection SOURCES test_target_detection.cpp LIBS georeg::registration georeg::io georeg::pipeline)
 georeg_add_test(test_coarse_bunny SOURCES test_coarse_bunny.cpp LIBS georeg::registration georeg::io)
+georeg_add_test(test_target_end_to_end SOURCES test_target_end_to_end.cpp LIBS georeg::registration georeg::io georeg::pipeline)
