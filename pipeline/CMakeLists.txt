@@ -11,7 +11,10 @@ add_library(georeg_pipeline
   sensor_streams.cpp
   trajectory_config.cpp
   georeference.cpp scanner_calibration.cpp
+  boresight_calibration.cpp
 )
 add_library(georeg::pipeline ALIAS georeg_pipeline)
 target_include_directories(georeg_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(georeg_pipeline PUBLIC georeg::io georeg::registration georeg::trajectory nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
+find_package(Ceres REQUIRED)
+target_link_libraries(georeg_pipeline PRIVATE Ceres::ceres)  # boresight_calibration.cpp only
