@@ -25,6 +25,7 @@
 #include "io/matrix_text.hpp"
 #include "io/point_cloud_io.hpp"
 #include "registration/coarse_registration.hpp"
+#include "registration/random_pose.hpp"
 #include "registration/kdtree.hpp"
 #include "registration/preprocess.hpp"
 
@@ -63,36 +64,6 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-// --- starts: the distributions of test_coarse_registration.cpp ------------------------------
-
-/// Rotation uniform on SO(3) (unit quaternion from a 4-D Gaussian, Shoemake 1992), translation of
-/// uniform direction and length uniform in [0, max_m].
-Eigen::Isometry3d random_rigid_so3(std::mt19937& rng, double max_m) {
-  std::normal_distribution<double> n(0.0, 1.0);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  Eigen::Quaterniond q(n(rng), n(rng), n(rng), n(rng));
-  q.normalize();
-  const Eigen::Vector3d dir = Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
-  Eigen::Isometry3d P = Eigen::Isometry3d::Identity();
-  P.linear() = q.toRotationMatrix();
-  P.translation() = dir * (u(rng) * max_m);
-  return P;
-}
-
-/// Yaw uniform in +-180 deg, roll and pitch uniform in +-tilt_deg, offset of length up to max_m.
-Eigen::Isometry3d random_vehicle_pose(std::mt19937& rng, double tilt_deg, double max_m) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::normal_distribution<double> n(0.0, 1.0);
-  const double d2r = M_PI / 180.0;
-  Eigen::Isometry3d P = Eigen::Isometry3d::Identity();
-  P.linear() = (Eigen::AngleAxisd(u(rng) * M_PI, Eigen::Vector3d::UnitZ()) *
-                Eigen::AngleAxisd(u(rng) * tilt_deg * d2r, Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(u(rng) * tilt_deg * d2r, Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
-  P.translation() = Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized() * (0.5 * (u(rng) + 1.0) * max_m);
-  return P;
-}
-
 // --- pairs ----------------------------------------------------------------------------------
 
 struct PairSpec {
@@ -121,7 +92,7 @@ PairSpec load_3dmatch(const fs::path& data) {
   p.fine.voxel_size = 0.0125;
   p.fine.max_correspondence_distance = 0.03;
   p.fine.pyramid_levels = 3;
-  p.perturb = [](std::mt19937& rng) { return random_rigid_so3(rng, 3.0); };
+  p.perturb = [](std::mt19937& rng) { return reg::random_rigid_so3(rng, 3.0); };
   p.perturb_text = "uniform SO(3), translation <= 3 m";
   p.seed = 2024;
   p.loose_deg = 15.0, p.loose_m = 0.3, p.strict_deg = 5.0, p.strict_m = 0.15;
@@ -139,7 +110,7 @@ PairSpec load_hdl32(const fs::path& data) {
   p.target.remove_non_finite();
   p.voxel = 0.5;
   p.fine.method = reg::Method::GICP;  // defaults otherwise, as hdl_fine_options() in the test
-  p.perturb = [](std::mt19937& rng) { return random_vehicle_pose(rng, 10.0, 10.0); };
+  p.perturb = [](std::mt19937& rng) { return reg::random_vehicle_pose(rng, 10.0, 10.0); };
   p.perturb_text = "yaw +-180 deg, tilt +-10 deg, offset <= 10 m";
   p.seed = 4242;
   p.loose_deg = 10.0, p.loose_m = 1.0, p.strict_deg = 1.0, p.strict_m = 0.05;

@@ -13,6 +13,7 @@
 
 #include "io/point_cloud_io.hpp"
 #include "registration/coarse_registration.hpp"
+#include "registration/random_pose.hpp"
 #include "registration/kdtree.hpp"
 #include "test_data.hpp"
 #include "test_support.hpp"
@@ -79,17 +80,6 @@ double covered_fraction(const io::PointCloud& a, const Eigen::Isometry3d& T_b_a,
   double sq;
   for (const Eigen::Vector3d& p : a.points) hit += b_tree.nearest(T_b_a * p, idx, sq, radius * radius);
   return a.points.empty() ? 0.0 : static_cast<double>(hit) / a.points.size();
-}
-
-/// Rotation uniform on SO(3) (unit quaternion from a 4-D Gaussian, Shoemake 1992) and a
-/// translation of uniform direction and length uniform in [0, max_m].
-Eigen::Isometry3d random_rigid_so3(std::mt19937& rng, double max_m) {
-  std::normal_distribution<double> n(0.0, 1.0);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  Eigen::Isometry3d P = Eigen::Isometry3d::Identity();
-  P.linear() = Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
-  P.translation() = Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized() * (u(rng) * max_m);
-  return P;
 }
 
 // Normals must face the same physical side in every scan (fpfh.hpp). The scans are height fields

@@ -6,6 +6,7 @@
 #include "io/matrix_text.hpp"
 #include "io/point_cloud_io.hpp"
 #include "registration/coarse_registration.hpp"
+#include "registration/random_pose.hpp"
 #include "registration/gnc_tls.hpp"
 #include "registration/kdtree.hpp"
 #include "registration/max_clique.hpp"
@@ -30,34 +31,6 @@ namespace {
 bool long_tests() {
   const char* v = std::getenv("GEOREG_LONG_TESTS");
   return v && std::string(v) == "1";
-}
-
-/// Rotation uniform on SO(3) (normalised 4-D Gaussian = uniform unit quaternion, Shoemake 1992)
-/// and a translation uniform in direction with length uniform in [0, max_m].
-Eigen::Isometry3d random_rigid_so3(std::mt19937& rng, double max_m) {
-  std::normal_distribution<double> n(0.0, 1.0);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  Eigen::Quaterniond q(n(rng), n(rng), n(rng), n(rng));
-  q.normalize();
-  const Eigen::Vector3d dir = Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
-  Eigen::Isometry3d P = Eigen::Isometry3d::Identity();
-  P.linear() = q.toRotationMatrix();
-  P.translation() = dir * (u(rng) * max_m);
-  return P;
-}
-
-/// Yaw uniform in +-180 deg, roll and pitch uniform in +-tilt_deg, offset of length up to max_m.
-Eigen::Isometry3d random_vehicle_pose(std::mt19937& rng, double tilt_deg, double max_m) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::normal_distribution<double> n(0.0, 1.0);
-  const double d2r = M_PI / 180.0;
-  Eigen::Isometry3d P = Eigen::Isometry3d::Identity();
-  P.linear() = (Eigen::AngleAxisd(u(rng) * M_PI, Eigen::Vector3d::UnitZ()) *
-                Eigen::AngleAxisd(u(rng) * tilt_deg * d2r, Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(u(rng) * tilt_deg * d2r, Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
-  P.translation() = Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized() * (0.5 * (u(rng) + 1.0) * max_m);
-  return P;
 }
 
 io::PointCloud transformed(const io::PointCloud& c, const Eigen::Isometry3d& T) {
