@@ -5,8 +5,17 @@
 #include "io/matrix_text.hpp"
 #include "io/point_cloud_io.hpp"
 #include "pipeline/registration_report.hpp"
+#include "pipeline/trajectory_config.hpp"
+#include "registration/coarse_registration.hpp"
+#include "registration/random_pose.hpp"
 #include "registration/registration.hpp"
+#include "trajectory/evaluate.hpp"
+#include "trajectory/ins_output.hpp"
+#include "trajectory/ins_smoother.hpp"
+#include "trajectory/pose_trajectory_io.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -41,6 +50,85 @@ std::string fmt(const char* f, double v) {
 }
 
 }  // namespace
+
+/// Coarse-to-fine from arbitrary vehicle starts (any yaw, +-10 deg tilt, up to 10 m): the source is
+/// moved by the start P, so the truth is T_ref * P^-1 and the error is that of estimate * P.
+static void coarse_section(const io::PointCloud& source, const io::PointCloud& target, const Eigen::Isometry3d& reference,
+                    const DemoOptions& options, nlohmann::json& report, std::ostringstream& md,
+                    const std::function<void(const std::string&)>& progress) {
+  std::mt19937 rng(4242);
+  reg::CoarseOptions co = reg::CoarseOptions::for_voxel(0.5);
+  co.threads = options.threads;
+  reg::RegistrationOptions fo;
+  fo.threads = options.threads;
+  int ok = 0;
+  std::vector<double> ms;
+  for (int k = 0; k < options.coarse_starts; ++k) {
+    const Eigen::Isometry3d P = reg::random_vehicle_pose(rng, 10.0, 10.0);
+    io::PointCloud moved;
+    moved.points.reserve(source.size());
+    for (const auto& p : source.points) moved.points.push_back(P * p);
+    const auto t0 = std::chrono::steady_clock::now();
+    const reg::CoarseToFineResult r = reg::coarse_to_fine(moved, target, co, fo);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    const PoseError e = pose_error(r.fine.T_target_source * P, reference);
+    ok += r.coarse.valid && e.rotation_deg < 1.0 && e.translation_m < 0.05;
+  }
+  std::sort(ms.begin(), ms.end());
+  const double median_ms = ms.empty() ? 0.0 : ms[ms.size() / 2];
+  report["coarse_to_fine"] = {{"coarse", "fpfh + max clique + GNC-TLS"}, {"fine", "gicp"}, {"starts", options.coarse_starts},
+                              {"within_1deg_5cm", ok}, {"median_ms", median_ms},
+                              {"perturbation", "yaw +-180 deg, roll/pitch +-10 deg, offset up to 10 m; seed 4242"}};
+  md << "\n## Coarse to fine from any start\n\nFPFH + maximum clique + GNC-TLS, then GICP, from "
+     << options.coarse_starts << " seeded vehicle starts (any yaw, +-10 deg tilt, up to 10 m): " << ok << " of "
+     << options.coarse_starts << " end within 1 deg / 5 cm of the reference, median " << fmt("%.0f", median_ms)
+     << " ms per run (fine stage included).\n";
+  progress("coarse to fine: " + std::to_string(ok) + "/" + std::to_string(options.coarse_starts) + " within 1 deg / 5 cm");
+}
+
+/// The INS filter and smoother on the real comma2k19 drive (examples/comma2k19.yaml), evaluated
+/// against its fused camera reference, with the calibration states it estimated and its tests.
+static void trajectory_section(const DemoOptions& options, nlohmann::json& report, std::ostringstream& md,
+                        const std::function<void(const std::string&)>& progress) {
+  namespace tj = georeg::trajectory;
+  const std::string config_path = std::string(GEOREG_EXAMPLES_DIR) + "/comma2k19.yaml";
+  const pipeline::TrajectoryConfig c = load_trajectory_config(config_path, {"data_root=" + options.data_dir});
+  tj::InsSolution s = tj::run_ins_filter(c.inputs, c.options, tj::TangentFrame(c.origin));
+  tj::smooth_ins(s, c.options);
+  const tj::PoseTrajectory ref =
+      tj::read_comma2k19_pose_csv(options.data_dir + "/trajectory/comma2k19_example1/csv/reference_pose.csv");
+  tj::EvaluateOptions eo;
+  eo.rpe = false;
+  const tj::MetricsResult m = tj::evaluate(tj::to_pose_trajectory(tj::to_navigation_solution(s, c.time_scale)), ref, eo);
+  std::size_t updates = 0, failed = 0, excluded = 0;
+  for (const auto& u : s.updates) {
+    ++updates;
+    failed += !u.test.global_passed;
+    excluded += u.test.num_excluded;
+  }
+  const auto& n = s.epochs.back().nominal;
+  report["trajectory"] = {{"config", config_path},
+                          {"epochs", s.epochs.size()},
+                          {"ate_h_rms_m", m.ate_h_rms_m},
+                          {"max_h_error_m", m.max_h_error_m},
+                          {"heading_rms_deg", m.heading_rms_deg},
+                          {"updates", updates},
+                          {"global_test_failed", failed},
+                          {"observations_excluded", excluded},
+                          {"gnss_latency_s", n.gnss_latency_s},
+                          {"odometer_scale_error", n.odometer_scale_error},
+                          {"mount_pitch_deg", n.mount_pitch_yaw.x() * 180.0 / M_PI}};
+  md << "\n## Trajectory\n\nThe 3-D INS/GNSS/odometer filter and RTS smoother on the real comma2k19 drive "
+        "(phone IMU, CAN speed, u-blox fixes; `examples/comma2k19.yaml`), against the dataset's fused "
+        "camera reference: horizontal RMS "
+     << fmt("%.2f", m.ate_h_rms_m) << " m (max " << fmt("%.2f", m.max_h_error_m) << " m), heading RMS "
+     << fmt("%.2f", m.heading_rms_deg) << " deg over " << s.epochs.size() << " epochs. " << updates
+     << " tested updates, " << failed << " failed the global test, " << excluded
+     << " observations excluded by data snooping. Estimated from the sensors: GNSS latency "
+     << fmt("%.3f", n.gnss_latency_s) << " s, odometer scale error " << fmt("%.2f", 100.0 * n.odometer_scale_error)
+     << " %, device pitch in the car " << fmt("%.1f", n.mount_pitch_yaw.x() * 180.0 / M_PI) << " deg.\n";
+  progress("trajectory: horizontal RMS " + fmt("%.2f", m.ate_h_rms_m) + " m vs the comma2k19 reference");
+}
 
 std::string run_demo(const DemoOptions& options, const std::function<void(const std::string&)>& progress) {
   namespace fs = std::filesystem;
@@ -114,6 +202,8 @@ std::string run_demo(const DemoOptions& options, const std::function<void(const 
      << ok << " of " << options.random_starts << " end within 1 deg / 5 cm of the reference. "
      << "(PCL and small_gicp GICP succeed in <= 25 % of such starts.)\n";
   progress("robustness: " + std::to_string(ok) + "/" + std::to_string(options.random_starts) + " GICP starts converged");
+  coarse_section(source, target, reference, options, report, md, progress);
+  trajectory_section(options, report, md, progress);
 
   fs::create_directories(options.out_dir);
   const std::string md_path = options.out_dir + "/report.md";
