@@ -145,6 +145,63 @@ class ForwardFilter {
 
   bool in_outage(double t) const { return t >= opt_.gnss_outage_start_s && t < opt_.gnss_outage_end_s; }
 
+  /// Static levelling: when the odometer shows the vehicle standing for at least the levelling
+  /// window before it drove off, roll and pitch come from the mean specific force of the standing
+  /// period alone (no acceleration to remove) and are carried to t0 by the gyro; the mean gyro
+  /// there is bias plus Earth rate, whose vertical part Omega sin(lat) is known without a heading,
+  /// so the z bias is initialised to the rate noise over the window and x, y to within the Earth
+  /// rate's horizontal part Omega cos(lat) (Groves 2013 sec. 5.6.2, levelling; 14.2, alignment).
+  struct StaticLevelling {
+    bool found = false;
+    Eigen::Vector2d roll_pitch_t0 = Eigen::Vector2d::Zero();
+    Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero(), gyro_bias_sigma = Eigen::Vector3d::Zero();
+  };
+
+  StaticLevelling static_levelling(const std::vector<ImuSample>& imu, double t0) const {
+    StaticLevelling st;
+    if (!opt_.use_zupt || odo_.empty()) return st;
+    std::size_t j = static_cast<std::size_t>(
+        std::lower_bound(odo_.begin(), odo_.end(), t0, [](const SpeedWindow& w, double t) { return w.t_s < t; }) -
+        odo_.begin());
+    // The last standing window before t0, then back to where the standing began.
+    while (j > 0 && std::abs(odo_[j - 1].speed_mps) > opt_.zupt_speed_threshold_mps) --j;
+    if (j == 0) return st;
+    const std::size_t end = j - 1;
+    std::size_t begin = end;
+    while (begin > 0 && std::abs(odo_[begin - 1].speed_mps) <= opt_.zupt_speed_threshold_mps) --begin;
+    const double t_end = odo_[end].t_s;
+    const double t_begin = std::max(odo_[begin].t_s, t_end - 10.0);  // at most 10 s of averaging
+    if (t_end - t_begin < opt_.alignment_window_s || t0 - t_end > 60.0) return st;
+    Eigen::Vector3d f = Eigen::Vector3d::Zero(), w = Eigen::Vector3d::Zero();
+    std::size_t n = 0;
+    for (const ImuSample& s : imu)
+      if (s.t_s >= t_begin && s.t_s <= t_end) {
+        f += s.accel - opt_.accel_bias;
+        w += s.gyro;
+        ++n;
+      }
+    if (n < 10) return st;
+    f /= static_cast<double>(n);
+    w /= static_cast<double>(n);
+    const double roll = std::atan2(f.y(), f.z()), pitch = std::atan2(f.x(), std::hypot(f.y(), f.z()));
+    const Eigen::Matrix3d R_level_body = R_level_body_from_rph(Eigen::Vector3d(roll, pitch, 0.0));
+    const double lat = frame_.origin().lat_rad;
+    const Eigen::Vector3d earth_up_body = R_level_body.transpose() * Eigen::Vector3d(0.0, 0.0, kEarthRotationRate * std::sin(lat));
+    st.gyro_bias = w - earth_up_body;
+    const double noise = opt_.gyro_noise_rad_per_sqrt_s / std::sqrt(t_end - t_begin);
+    const double horizontal = kEarthRotationRate * std::cos(lat);
+    st.gyro_bias_sigma = Eigen::Vector3d(std::hypot(horizontal, noise), std::hypot(horizontal, noise), std::hypot(noise, 1e-9));
+    // Carry the attitude from the standing period to t0 with the bias-corrected gyro.
+    Eigen::Quaterniond q(R_level_body);
+    for (std::size_t k = 1; k < imu.size() && imu[k].t_s <= t0; ++k)
+      if (imu[k - 1].t_s >= t_end)
+        q = (q * io::so3_exp((0.5 * (imu[k - 1].gyro + imu[k].gyro) - st.gyro_bias) * (imu[k].t_s - imu[k - 1].t_s))).normalized();
+    const Eigen::Vector3d rph = rph_from_R_level_body(q.toRotationMatrix());
+    st.roll_pitch_t0 = rph.head<2>();
+    st.found = true;
+    return st;
+  }
+
   /// Initial alignment at the first fix where GNSS shows the vehicle moving: heading from the GNSS
   /// course, roll and pitch from the mean specific force of the window before it with the forward
   /// acceleration (from the fixes' speed change) removed. Returns the IMU index to start from.
@@ -225,8 +282,14 @@ class ForwardFilter {
     w_mean /= static_cast<double>(n);
     f_mean.x() -= accel_fwd;
     f_mean.y() -= speed_now * w_mean.z();
-    const double roll = std::atan2(f_mean.y(), f_mean.z());
-    const double pitch = std::atan2(f_mean.x(), std::hypot(f_mean.y(), f_mean.z()));
+    double roll = std::atan2(f_mean.y(), f_mean.z());
+    double pitch = std::atan2(f_mean.x(), std::hypot(f_mean.y(), f_mean.z()));
+    const StaticLevelling st = static_levelling(imu, imu[i0].t_s);
+    if (st.found) {
+      roll = st.roll_pitch_t0.x();
+      pitch = st.roll_pitch_t0.y();
+      sol_.static_alignment = true;
+    }
     // The chord is the integral of the velocity over it: chord = R(alpha0) * integral of
     // s(t) (cos da(t), sin da(t)) dt, with da the yaw turned since the chord's start (gyro) and s
     // the speed (odometer, else constant). That gives the course at the chord's start exactly,
@@ -262,7 +325,12 @@ class ForwardFilter {
     v.head<2>() = speed_h * Eigen::Vector2d(std::sin(course), std::cos(course));
     const double heading = course + opt_.mount_pitch_yaw_rad.y();
 
+    // Per axis, the standing estimate replaces the prior only where it is the better one (for a
+    // tactical gyro the Earth rate's unknown horizontal part exceeds the bias prior itself).
     x_.gyro_bias = opt_.gyro_bias;
+    for (int k = 0; k < 3; ++k)
+      if (st.found && opt_.initial_gyro_bias_sigma > 0.0 && st.gyro_bias_sigma(k) < opt_.initial_gyro_bias_sigma)
+        x_.gyro_bias(k) = st.gyro_bias(k);
     x_.accel_bias = opt_.accel_bias;
     x_.odometer_scale_error = opt_.odometer_scale_error;
     x_.gnss_lever_arm = opt_.gnss_lever_arm_m;
@@ -294,6 +362,8 @@ class ForwardFilter {
     sigma.segment<2>(kAtt).setConstant(opt_.initial_roll_pitch_sigma_rad);
     sigma(kAtt + 2) = std::max(opt_.initial_heading_sigma_rad, std::sqrt(2.0) * sigma_h / chord_len);
     sigma.segment<3>(kGyroBias).setConstant(opt_.initial_gyro_bias_sigma);
+    if (st.found && opt_.initial_gyro_bias_sigma > 0.0)
+      sigma.segment<3>(kGyroBias) = st.gyro_bias_sigma.cwiseMin(opt_.initial_gyro_bias_sigma);
     sigma.segment<3>(kAccelBias).setConstant(opt_.initial_accel_bias_sigma);
     sigma(kOdoScale) = opt_.initial_odometer_scale_sigma;
     sigma.segment<3>(kLeverArm).setConstant(opt_.initial_lever_arm_sigma_m);

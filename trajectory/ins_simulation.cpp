@@ -28,6 +28,8 @@ InsOptions ins_options_for(const SimulatedDrive& d) {
   o.initial_gyro_bias_sigma = g.gyro.bias_sigma;
   o.initial_accel_bias_sigma = g.accel.bias_sigma;
   o.odometer_sigma_mps = d.options.odometer.noise_sigma_mps;
+  // A simulated odometer reads its white noise, not zero, at a standstill: stationary below 3 sigma.
+  o.zupt_speed_threshold_mps = 3.0 * d.options.odometer.noise_sigma_mps;
   o.nhc_sigma_mps = 0.02;
   o.initial_odometer_scale_sigma = 0.01;
   o.initial_lever_arm_sigma_m = 2.0;

@@ -48,6 +48,7 @@ struct Consistency {
 Consistency check_run(const SimulatedDrive& d, bool smooth) {
   const InsOptions o = ins_options_for(d);
   InsSolution s = run_ins_filter(ins_inputs(d), o, TangentFrame(d.options.path.origin));
+  EXPECT_TRUE(s.static_alignment) << "the simulated drives start standing: static levelling expected";
   if (smooth) smooth_ins(s, o);
   const ReferencePath path(d.options.path);
   Consistency c;
