@@ -50,7 +50,8 @@ using DescriptorIndex = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple
 // the index's input vector; kNone when the index is empty.
 
 void nearest_two(const DescriptorSet& queries, const DescriptorSet& base, const DescriptorIndex& index,
-                 int threads, std::vector<std::uint32_t>& nn, std::vector<float>& d1, std::vector<float>& d2) {
+                 int threads, bool want_second, std::vector<std::uint32_t>& nn, std::vector<float>& d1,
+                 std::vector<float>& d2) {
   const long n = static_cast<long>(queries.ids.size());
   nn.assign(queries.ids.size(), kNone);
   d1.assign(queries.ids.size(), 0.0f);
@@ -60,7 +61,8 @@ void nearest_two(const DescriptorSet& queries, const DescriptorSet& base, const 
   for (long q = 0; q < n; ++q) {
     std::uint32_t idx[2] = {0, 0};
     float sq[2] = {0.0f, std::numeric_limits<float>::infinity()};
-    nanoflann::KNNResultSet<float, std::uint32_t> result(2);
+    // The second neighbour only for the ratio test: a 1-NN search prunes the 33-D tree harder.
+    nanoflann::KNNResultSet<float, std::uint32_t> result(want_second ? 2 : 1);
     result.init(idx, sq);
     index.findNeighbors(result, queries.all[queries.ids[q]].data(), nanoflann::SearchParams());
     nn[q] = base.ids[idx[0]];
@@ -86,7 +88,8 @@ std::vector<FeatureCorrespondence> match_features(const std::vector<FpfhDescript
   DescriptorIndex tgt_index(kFpfhDim, tgt, params);
   std::vector<std::uint32_t> s2t;
   std::vector<float> s_d1, s_d2;
-  nearest_two(src, tgt, tgt_index, options.threads, s2t, s_d1, s_d2);
+  const bool ratio_test = options.ratio < 1.0;
+  nearest_two(src, tgt, tgt_index, options.threads, ratio_test, s2t, s_d1, s_d2);
 
   // Reverse direction, for the mutual check: only targets that are some source's nearest can be
   // mutual, so only those are queried (about half of them on real scans).
@@ -96,7 +99,7 @@ std::vector<FeatureCorrespondence> match_features(const std::vector<FpfhDescript
     DescriptorIndex src_index(kFpfhDim, src, params);
     std::vector<std::uint32_t> t2s;
     std::vector<float> t_d1, t_d2;
-    nearest_two(hit, src, src_index, options.threads, t2s, t_d1, t_d2);
+    nearest_two(hit, src, src_index, options.threads, ratio_test, t2s, t_d1, t_d2);
     t2s_by_input.assign(target.size(), kNone);
     for (std::size_t q = 0; q < hit.ids.size(); ++q) t2s_by_input[hit.ids[q]] = t2s[q];
   }
