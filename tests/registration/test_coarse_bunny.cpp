@@ -107,12 +107,6 @@ RegistrationOptions bunny_fine_options() {
   return o;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
 }  // namespace
 
 TEST(StanfordBunny, EveryOverlappingPairFromRandomStarts) {
@@ -175,10 +169,10 @@ TEST(StanfordBunny, EveryOverlappingPairFromRandomStarts) {
   RecordProperty("pairs", std::to_string(pairs.size()));
   RecordProperty("success", std::to_string(ok) + "/" + std::to_string(runs));
   RecordProperty("coarse_valid", std::to_string(coarse_valid) + "/" + std::to_string(runs));
-  RecordProperty("median_coarse_ms", std::to_string(median(coarse_ms)));
-  RecordProperty("median_total_ms", std::to_string(median(total_ms)));
+  RecordProperty("median_coarse_ms", std::to_string(test::median(coarse_ms)));
+  RecordProperty("median_total_ms", std::to_string(test::median(total_ms)));
   std::printf("bunny: %zu pairs with overlap >= 0.30, %d/%d runs within 2 deg / 2 mm, coarse valid %d, "
               "median coarse %.1f ms, coarse + fine %.1f ms\n",
-              pairs.size(), ok, runs, coarse_valid, median(coarse_ms), median(total_ms));
+              pairs.size(), ok, runs, coarse_valid, test::median(coarse_ms), test::median(total_ms));
   EXPECT_GE(10 * ok, 9 * runs);
 }

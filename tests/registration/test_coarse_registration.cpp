@@ -82,12 +82,6 @@ RegistrationOptions tdm_fine_options() {
   return o;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
 struct Trials {
   int runs = 0, coarse_valid = 0, coarse_ok = 0, ok = 0;
   std::vector<double> coarse_ms, fine_ms;
@@ -135,10 +129,10 @@ void record(const std::string& prefix, const Trials& t) {
   ::testing::Test::RecordProperty(prefix + "_success", std::to_string(t.ok) + "/" + std::to_string(t.runs));
   ::testing::Test::RecordProperty(prefix + "_coarse_valid", std::to_string(t.coarse_valid) + "/" + std::to_string(t.runs));
   ::testing::Test::RecordProperty(prefix + "_coarse_within_basin", std::to_string(t.coarse_ok) + "/" + std::to_string(t.runs));
-  ::testing::Test::RecordProperty(prefix + "_median_coarse_ms", std::to_string(median(t.coarse_ms)));
-  ::testing::Test::RecordProperty(prefix + "_median_fine_ms", std::to_string(median(t.fine_ms)));
+  ::testing::Test::RecordProperty(prefix + "_median_coarse_ms", std::to_string(test::median(t.coarse_ms)));
+  ::testing::Test::RecordProperty(prefix + "_median_fine_ms", std::to_string(test::median(t.fine_ms)));
   std::printf("%s: %d/%d within tolerance, coarse valid %d, coarse in basin %d, median coarse %.1f ms, fine %.1f ms\n",
-              prefix.c_str(), t.ok, t.runs, t.coarse_valid, t.coarse_ok, median(t.coarse_ms), median(t.fine_ms));
+              prefix.c_str(), t.ok, t.runs, t.coarse_valid, t.coarse_ok, test::median(t.coarse_ms), test::median(t.fine_ms));
 }
 
 std::vector<Eigen::Vector3d> downsampled(const io::PointCloud& c, double voxel) {
@@ -180,14 +174,14 @@ TEST(Fpfh, InvariantUnderRigidMotion) {
     close += rel <= 1e-2;
   }
   RecordProperty("points", std::to_string(f0.size()));
-  RecordProperty("median_relative_difference", std::to_string(median(diffs)));
+  RecordProperty("median_relative_difference", std::to_string(test::median(diffs)));
   RecordProperty("fraction_within_1_percent", std::to_string(double(close) / f0.size()));
   // Not bit-identical: rounding moves the odd pair feature (of the ~6000 behind each FPFH) across
   // a bin edge, or flips a normal seen edge-on; each such flip changes a descriptor by ~1e-4
   // relative. Descriptors of different points differ by ~0.3 relative.
   EXPECT_GT(nonempty, f0.size() * 95 / 100);
   EXPECT_GT(close, f0.size() * 97 / 100);
-  EXPECT_LT(median(diffs), 1e-3);
+  EXPECT_LT(test::median(diffs), 1e-3);
   // Each 11-bin block sums to 200 (own SPFH 100 + weighted neighbours 100).
   for (std::size_t i = 0; i < f0.size(); i += 97) {
     if (is_empty_descriptor(f0[i])) continue;

@@ -1,12 +1,21 @@
 #pragma once
-// Helpers shared by the registration tests: pose errors and seeded random perturbations.
+// Helpers shared by the registration tests: pose errors, seeded random perturbations, medians.
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 
 namespace georeg::test {
+
+/// The upper median v[n/2] of the sorted values (0 for none): for timings and success figures.
+inline double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
 
 struct PoseError {
   double rotation_deg;

@@ -7,6 +7,7 @@
 
 #include "io/point_cloud_io.hpp"
 #include "pipeline/simulate_targets.hpp"
+#include "target_test_support.hpp"
 #include "test_data.hpp"
 
 #include <gtest/gtest.h>
@@ -38,17 +39,6 @@ io::PointCloud koide_scan(const std::string& name) {
   return io::read_point_cloud(test::data_path("pointclouds/hdl32_lidar_pair_koide/small_gicp/" + name));
 }
 
-/// Nearest range of a real point within `cone` of direction `dir` (infinity if none).
-double clear_range(const io::PointCloud& cloud, const Eigen::Vector3d& dir, double cone) {
-  double best = std::numeric_limits<double>::infinity();
-  const double c = std::cos(cone);
-  for (const Eigen::Vector3d& p : cloud.points) {
-    const double r = p.norm();
-    if (r > 1e-6 && p.dot(dir) > c * r) best = std::min(best, r);
-  }
-  return best;
-}
-
 /// Directions with a clear line of sight to `range` + 1 m (2 deg cone), at least 5 deg apart from
 /// each other; searched over azimuth (1 deg steps) at a few elevations near the horizon, then above
 /// the HDL-32E's top beam (+10.67 deg), where a real scan has nothing to hide a target.
@@ -62,7 +52,7 @@ std::vector<Eigen::Vector3d> clear_directions(const io::PointCloud& cloud, const
         const Eigen::Vector3d d(std::cos(el * kDeg) * std::cos(a), std::cos(el * kDeg) * std::sin(a), std::sin(el * kDeg));
         if (std::any_of(used.begin(), used.end(), [&](const Eigen::Vector3d& u) { return u.dot(d) > std::cos(5.0 * kDeg); }))
           continue;
-        if (clear_range(cloud, d, 2.0 * kDeg) < range + 1.0) continue;
+        if (test::clear_range(cloud, d, 2.0 * kDeg) < range + 1.0) continue;
         used.push_back(d), out.push_back(d), found = true;
       }
       if (found) break;
@@ -107,34 +97,13 @@ SimulatedTargets simulate(const io::PointCloud& real, std::uint64_t seed, double
       t.boards.push_back(b);
     }
   }
-  pipeline::TlsOptions tls;
-  tls.horizontal_step_rad = tls.vertical_step_rad = 0.03 * kDeg;
-  tls.elevation_min_rad = -20.0 * kDeg;
-  tls.elevation_max_rad = 25.0 * kDeg;
-  pipeline::TargetInsertionOptions o;
-  o.pattern = tls.pattern();
-  o.range_noise_sigma_m = 0.002;
-  o.occluder_footprint_rad = 0.7 * kDeg;
-  o.intensity.scale = 255.0;  // the scan's intensity units
-  o.seed = seed;
+  const pipeline::TargetInsertionOptions o = test::tls_target_insertion(seed);
   t.scan = pipeline::insert_targets(real, t.spheres, t.boards, o);
   return t;
 }
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-/// Index of the detection nearest `truth` within `gate`, or -1.
-template <typename Detection>
-int match(const std::vector<Detection>& found, const Eigen::Vector3d& truth, double gate) {
-  int best = -1;
-  double best_d = gate;
-  for (std::size_t j = 0; j < found.size(); ++j) {
-    const double d = (found[j].centre - truth).norm();
-    if (d < best_d) best_d = d, best = static_cast<int>(j);
-  }
-  return best;
 }
 
 }  // namespace
@@ -233,7 +202,7 @@ TEST(SphereDetection, TargetsSimulatedIntoRealScans) {
     for (const pipeline::SphereTarget& s : sim.spheres) {
       if (s.centre.norm() > 30.0 + 1e-9) continue;
       ++truth_total;
-      const int j = match(r.spheres, s.centre, 0.05);
+      const int j = test::nearest_detection(r.spheres, s.centre, 0.05);
       EXPECT_GE(j, 0) << name << ": sphere " << s.id << " at " << s.centre.norm() << " m not detected";
       if (j < 0) continue;
       matched[static_cast<std::size_t>(j)] = true;
@@ -271,7 +240,7 @@ TEST(SphereDetection, FreeRadiusEstimate) {
   double ss = 0.0;
   std::size_t n = 0;
   for (const pipeline::SphereTarget& s : sim.spheres) {
-    const int j = match(r.spheres, s.centre, 0.05);
+    const int j = test::nearest_detection(r.spheres, s.centre, 0.05);
     ASSERT_GE(j, 0) << "sphere at " << s.centre.norm() << " m";
     EXPECT_NEAR(r.spheres[j].radius_m, s.radius_m, std::max(0.003, 4.0 * r.spheres[j].radius_sigma_m));
     ss += std::pow(r.spheres[j].radius_m - s.radius_m, 2), ++n;
@@ -336,7 +305,7 @@ TEST(CheckerboardDetection, TargetsSimulatedIntoRealScans) {
     for (const pipeline::CheckerboardTarget& b : sim.boards) {
       if (b.centre.norm() > 30.0 + 1e-9) continue;
       ++truth_total;
-      const int j = match(r.boards, b.centre, 0.05);
+      const int j = test::nearest_detection(r.boards, b.centre, 0.05);
       EXPECT_GE(j, 0) << name << ": board " << b.id << " at " << b.centre.norm() << " m not detected";
       if (j < 0) continue;
       matched[static_cast<std::size_t>(j)] = true;
@@ -384,7 +353,7 @@ TEST(CheckerboardDetection, EdgesAlignedWithScanLines) {
   const registration::CheckerboardDetectionResult r = registration::detect_checkerboards(sim.scan.cloud, {});
   double ss = 0.0;
   for (const pipeline::CheckerboardTarget& b : sim.boards) {
-    const int j = match(r.boards, b.centre, 0.05);
+    const int j = test::nearest_detection(r.boards, b.centre, 0.05);
     ASSERT_GE(j, 0) << "board at " << b.centre.norm() << " m not detected";
     const double e = (r.boards[j].centre - b.centre).norm();
     EXPECT_LT(e, r.boards[j].pixel_m) << "board at " << b.centre.norm() << " m";

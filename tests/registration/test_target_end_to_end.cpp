@@ -18,6 +18,7 @@
 #include "registration/target_alignment.hpp"
 #include "registration/target_matching.hpp"
 #include "registration/test_support.hpp"
+#include "target_test_support.hpp"
 #include "test_data.hpp"
 
 #include <gtest/gtest.h>
@@ -44,17 +45,6 @@ void record(const std::string& key, double value) {
   ::testing::Test::RecordProperty(key, buf);
 }
 
-/// Nearest range of a real point within `cone` of direction `dir` (infinity if none).
-double clear_range(const io::PointCloud& cloud, const Eigen::Vector3d& dir, double cone) {
-  double best = std::numeric_limits<double>::infinity();
-  const double c = std::cos(cone);
-  for (const Eigen::Vector3d& p : cloud.points) {
-    const double r = p.norm();
-    if (r > 1e-6 && p.dot(dir) > c * r) best = std::min(best, r);
-  }
-  return best;
-}
-
 /// Positions (target frame) at the given ranges with a clear line of sight (2 deg cone, range + 1 m)
 /// from BOTH scanners: from the target scanner to p and from the source scanner to T_ref^-1 p; at
 /// least 5 deg apart; azimuths spread, elevations near the horizon or above the HDL-32E's top beam
@@ -72,9 +62,9 @@ std::vector<Eigen::Vector3d> clear_positions(const io::PointCloud& target, const
         if (std::any_of(used.begin(), used.end(), [&](const Eigen::Vector3d& u) { return u.dot(d) > std::cos(5.0 * kDeg); }))
           continue;
         const Eigen::Vector3d p = range * d;
-        if (clear_range(target, d, 2.0 * kDeg) < range + 1.0) continue;
+        if (test::clear_range(target, d, 2.0 * kDeg) < range + 1.0) continue;
         const Eigen::Vector3d q = T_inv * p;
-        if (clear_range(source, q.normalized(), 2.0 * kDeg) < q.norm() + 1.0) continue;
+        if (test::clear_range(source, q.normalized(), 2.0 * kDeg) < q.norm() + 1.0) continue;
         used.push_back(d), out.push_back(p), found = true;
       }
       if (found) break;
@@ -82,31 +72,6 @@ std::vector<Eigen::Vector3d> clear_positions(const io::PointCloud& target, const
     EXPECT_TRUE(found) << "no clear position for range " << range;
   }
   return out;
-}
-
-pl::TargetInsertionOptions tls_insertion(std::uint64_t seed) {
-  pl::TlsOptions tls;
-  tls.horizontal_step_rad = tls.vertical_step_rad = 0.03 * kDeg;  // ~16 mm at 30 m
-  tls.elevation_min_rad = -20.0 * kDeg;
-  tls.elevation_max_rad = 25.0 * kDeg;
-  pl::TargetInsertionOptions o;
-  o.pattern = tls.pattern();
-  o.range_noise_sigma_m = 0.002;
-  o.occluder_footprint_rad = 0.7 * kDeg;  // the HDL-32E's sparse rings still hide what is behind them
-  o.intensity.scale = 255.0;
-  o.seed = seed;
-  return o;
-}
-
-template <typename Detection>
-int nearest(const std::vector<Detection>& found, const Eigen::Vector3d& truth, double gate) {
-  int best = -1;
-  double best_d = gate;
-  for (std::size_t j = 0; j < found.size(); ++j) {
-    const double d = (found[j].centre - truth).norm();
-    if (d < best_d) best_d = d, best = static_cast<int>(j);
-  }
-  return best;
 }
 
 struct Scan {
@@ -153,8 +118,8 @@ TEST(TargetEndToEnd, SimulatedIntoRealPairDetectMatchAdjustSnoop) {
     }
   }
 
-  const pl::TargetInsertionResult ins_t = pl::insert_targets(target_real, sph_t, brd_t, tls_insertion(41));
-  const pl::TargetInsertionResult ins_s = pl::insert_targets(source_real, sph_s, brd_s, tls_insertion(42));
+  const pl::TargetInsertionResult ins_t = pl::insert_targets(target_real, sph_t, brd_t, test::tls_target_insertion(41));
+  const pl::TargetInsertionResult ins_s = pl::insert_targets(source_real, sph_s, brd_s, test::tls_target_insertion(42));
 
   // --- detect ---------------------------------------------------------------------------------
   std::size_t truth_total = 0, detected = 0, false_det = 0;
@@ -187,7 +152,7 @@ TEST(TargetEndToEnd, SimulatedIntoRealPairDetectMatchAdjustSnoop) {
     for (const pl::SphereTarget& s : spheres) {
       if (s.centre.norm() > 30.0 + 1e-6) continue;
       ++truth_total;
-      const int j = nearest(sr.spheres, s.centre, 0.05);
+      const int j = test::nearest_detection(sr.spheres, s.centre, 0.05);
       EXPECT_GE(j, 0) << name << ": sphere " << s.id << " at " << s.centre.norm() << " m not detected";
       if (j < 0) continue;
       ++detected;
@@ -201,7 +166,7 @@ TEST(TargetEndToEnd, SimulatedIntoRealPairDetectMatchAdjustSnoop) {
     for (const pl::CheckerboardTarget& b : boards) {
       if (b.centre.norm() > 30.0 + 1e-6) continue;
       ++truth_total;
-      const int j = nearest(cr.boards, b.centre, 0.05);
+      const int j = test::nearest_detection(cr.boards, b.centre, 0.05);
       EXPECT_GE(j, 0) << name << ": board " << b.id << " at " << b.centre.norm() << " m not detected";
       if (j < 0) continue;
       ++detected;
