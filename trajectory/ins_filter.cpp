@@ -78,7 +78,9 @@ class ForwardFilter {
         odo_(speed_windows(increasing(in.odometer, sol.odometer_dropped), opt.odometer_interval_s)) {}
 
   void run(const Progress& progress) {
-    const std::vector<ImuSample> imu = increasing_imu();
+    const std::vector<ImuSample> imu = increasing(in_.imu, sol_.imu_samples_dropped, [](const ImuSample& s) {
+      return s.gyro.allFinite() && s.accel.allFinite();
+    });
     if (imu.size() < 2) throw std::invalid_argument("ins: fewer than 2 IMU samples with increasing time");
     std::size_t i = align(imu);
     const double nominal_dt = (imu.back().t_s - imu.front().t_s) / static_cast<double>(imu.size() - 1);
@@ -109,14 +111,15 @@ class ForwardFilter {
   }
 
  private:
-  /// The samples whose time is finite and later than the previous kept one; `dropped` counts the
-  /// rest (a stream that steps back in time is reported and handled, never trusted).
-  template <class Sample>
-  static std::vector<Sample> increasing(const std::vector<Sample>& in, std::size_t& dropped) {
+  /// The samples whose time is finite and later than the previous kept one, and which `usable`
+  /// accepts; `dropped` counts the rest (a stream that steps back in time is reported and handled,
+  /// never trusted).
+  template <class Sample, class Usable>
+  static std::vector<Sample> increasing(const std::vector<Sample>& in, std::size_t& dropped, const Usable& usable) {
     std::vector<Sample> out;
     out.reserve(in.size());
     for (const Sample& s : in) {
-      if (!std::isfinite(s.t_s) || (!out.empty() && s.t_s <= out.back().t_s)) {
+      if (!std::isfinite(s.t_s) || !usable(s) || (!out.empty() && s.t_s <= out.back().t_s)) {
         ++dropped;
         continue;
       }
@@ -124,19 +127,9 @@ class ForwardFilter {
     }
     return out;
   }
-
-  std::vector<ImuSample> increasing_imu() {
-    std::vector<ImuSample> out;
-    out.reserve(in_.imu.size());
-    for (const ImuSample& s : in_.imu) {
-      if (!std::isfinite(s.t_s) || !s.gyro.allFinite() || !s.accel.allFinite() ||
-          (!out.empty() && s.t_s <= out.back().t_s)) {
-        ++sol_.imu_samples_dropped;
-        continue;
-      }
-      out.push_back(s);
-    }
-    return out;
+  template <class Sample>
+  static std::vector<Sample> increasing(const std::vector<Sample>& in, std::size_t& dropped) {
+    return increasing(in, dropped, [](const Sample&) { return true; });
   }
 
   ImuSample corrected(const ImuSample& raw) const {
