@@ -252,7 +252,7 @@ void run_pair(const PairSpec& p, int runs, int pcl_starts) {
     rows.back().solver = solver;
   }
   std::vector<std::vector<std::pair<std::string, double>>> stages(2);  // georeg stage times per run
-  std::vector<double> pcl_fpfh_diff, o3d_fpfh_diff;
+  std::vector<double> pcl_fpfh_diff, o3d_fpfh_diff, prep_runs_ms, fpfh_runs_ms;
   std::vector<std::size_t> keypoints, correspondences;
 
   std::mt19937 rng(p.seed);
@@ -266,6 +266,8 @@ void run_pair(const PairSpec& p, int runs, int pcl_starts) {
     const CoarseFeatures fs = describe(moved, P * co.source_viewpoint, co, prep_s, fpfh_s);
     const CoarseFeatures ft = describe(p.target, co.target_viewpoint, co, prep_t, fpfh_t);
     const double prep_ms = prep_s + prep_t, georeg_fpfh_ms = fpfh_s + fpfh_t;
+    prep_runs_ms.push_back(prep_ms);
+    fpfh_runs_ms.push_back(georeg_fpfh_ms);
     keypoints.push_back(fs.points.size() + ft.points.size());
     const PeerFpfh pcl_s = pcl_fpfh(fs, bp), pcl_t = pcl_fpfh(ft, bp);
     const PeerFpfh o3d_s = open3d_fpfh(fs, bp), o3d_t = open3d_fpfh(ft, bp);
@@ -347,6 +349,8 @@ void run_pair(const PairSpec& p, int runs, int pcl_starts) {
       std::printf(" %s %.2f;", n.c_str(), median(v));
     }
   }
+  std::printf("\ngeoreg feature medians [ms] (source + target): downsample + normals %.2f; fpfh %.2f;",
+              median(prep_runs_ms), median(fpfh_runs_ms));
   std::printf("\nFPFH over the same keypoints and normals, median of per-start medians of |d - d_georeg| / "
               "|d_georeg| (blocks scaled to sum 1): PCL %.2e, Open3D %.2e\n",
               median(pcl_fpfh_diff), median(o3d_fpfh_diff));

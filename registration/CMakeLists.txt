@@ -32,3 +32,5 @@ find_library(GEOREG_OPENCV_CORE opencv_core REQUIRED)
 find_library(GEOREG_OPENCV_IMGPROC opencv_imgproc REQUIRED)
 target_include_directories(georeg_registration PRIVATE ${GEOREG_OPENCV_INCLUDE})
 target_link_libraries(georeg_registration PRIVATE ${GEOREG_OPENCV_CORE} ${GEOREG_OPENCV_IMGPROC})
+# The FPFH pair-feature loop vectorises only if sqrt need not set errno (its inputs are >= 0).
+set_source_files_properties(fpfh.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

@@ -4,8 +4,12 @@
 // its nearest, as TEASER++ and Open3D's mutual filter do) and optionally when Lowe's ratio test
 // passes (Lowe 2004, IJCV, sec. 7.1: nearest / second-nearest distance below `ratio`).
 //
-// The search is an exact KD-tree over descriptors (nanoflann). Every query is independent, so the
-// output is identical for any thread count; it is ordered by source index.
+// The search is exact and brute force: one pass over all source x target pairs finds each
+// source's nearest and second-nearest target and each target's nearest source together, in a
+// register-tiled, vectorised kernel (AVX-512, AVX2 or baseline x86-64, chosen at load time; all
+// give the same float distances). In 33 dimensions a KD-tree prunes little: for 2700 x 2700 FPFH
+// descriptors the pass takes ~5 ms with AVX-512 where two nanoflann searches took ~38 ms. Ties go
+// to the lower index; the output is identical for any thread count and ordered by source index.
 
 #include "registration/fpfh.hpp"
 

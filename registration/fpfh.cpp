@@ -1,6 +1,7 @@
 #include "registration/fpfh.hpp"
 
 #include "registration/covariance.hpp"
+#include "registration/multiversion.hpp"
 
 #include <Eigen/Geometry>
 
@@ -45,7 +46,7 @@ std::vector<Eigen::Vector3d> estimate_normals(const KdTree& tree, const NormalOp
     std::vector<double> d2(k);
 #pragma omp for schedule(static)
     for (long i = 0; i < n; ++i) {
-      const std::size_t found = tree.knn(points[i], k, idx.data(), d2.data(), r2);
+      const std::size_t found = tree.knn_unordered(points[i], k, idx.data(), d2.data(), r2);
       if (found < 3) continue;
       Eigen::Vector3d nrm = plane_normal(neighbourhood_covariance(points, points[i], idx.data(), found));
       if (nrm.dot(options.viewpoint - points[i]) < 0.0) nrm = -nrm;
@@ -57,41 +58,90 @@ std::vector<Eigen::Vector3d> estimate_normals(const KdTree& tree, const NormalOp
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr float kPi = 3.14159265358979323846f;
 
-inline int bin_of(double value, double lo, double hi) {
-  const int b = static_cast<int>(std::floor(kFpfhBins * (value - lo) / (hi - lo)));
-  return std::clamp(b, 0, kFpfhBins - 1);
+/// atan(a) for a in [0, 1]: a P(a^2), P of degree 7 fitted here (least squares, reweighted towards
+/// minimax) to 3.8e-8 rad, 1.2e-7 rad in float; a theta bin is 0.57 rad wide, so about one pair in
+/// 10^6 may fall in the neighbouring bin compared with std::atan2.
+inline float atan_unit(float a) {
+  const float s = a * a;
+  float p = -4.0545511618e-03f;
+  p = p * s + 2.1862911562e-02f;
+  p = p * s - 5.5912283318e-02f;
+  p = p * s + 9.6421965755e-02f;
+  p = p * s - 1.3908630661e-01f;
+  p = p * s + 1.9946566316e-01f;
+  p = p * s - 3.3329860910e-01f;
+  p = p * s + 9.9999933565e-01f;
+  return p * a;
 }
 
-// The three angle features of Rusu 2009 sec. III for one pair; false if undefined (coincident
-// points, or the connecting line parallel to the chosen normal).
-inline bool pair_features(const Eigen::Vector3d& p1, const Eigen::Vector3d& n1, const Eigen::Vector3d& p2,
-                          const Eigen::Vector3d& n2, double& theta, double& alpha, double& phi) {
-  Eigen::Vector3d d = p2 - p1;
-  const double dist = d.norm();
-  if (dist <= 0.0) return false;
-  d /= dist;
-  // The source is the point whose normal is closer to the connecting line, so the frame does not
-  // depend on the (arbitrary) order in which the pair is met.
-  const double c1 = n1.dot(d), c2 = n2.dot(d);
-  const Eigen::Vector3d* u = &n1;
-  const Eigen::Vector3d* nt = &n2;
-  phi = c1;
-  if (std::abs(c1) < std::abs(c2)) {  // acos(|c1|) > acos(|c2|)
-    u = &n2;
-    nt = &n1;
-    d = -d;
-    phi = -c2;
+/// atan2(y, x) in [-pi, pi], branch-free so that the loop below vectorises.
+inline float atan2_approx(float y, float x) {
+  const float ax = std::fabs(x), ay = std::fabs(y);
+  const float hi = std::max(ax, ay), lo = std::min(ax, ay);
+  float r = atan_unit(hi > 0.0f ? lo / hi : 0.0f);
+  r = ay > ax ? 0.5f * kPi - r : r;
+  r = x < 0.0f ? kPi - r : r;
+  return y < 0.0f ? -r : r;
+}
+
+inline std::int32_t bin_of(float value, float lo, float hi) {
+  const auto b = static_cast<std::int32_t>(kFpfhBins * (value - lo) / (hi - lo));
+  return std::clamp<std::int32_t>(b, 0, kFpfhBins - 1);
+}
+
+/// The neighbours of one point, relative to it, as float arrays (structure of arrays).
+struct NeighbourBatch {
+  std::vector<float> dx, dy, dz, nx, ny, nz;
+  std::vector<std::int32_t> theta, alpha, phi;  ///< bins; theta < 0: pair undefined
+  explicit NeighbourBatch(std::size_t k) : dx(k), dy(k), dz(k), nx(k), ny(k), nz(k), theta(k), alpha(k), phi(k) {}
+};
+
+/// The three angle features of Rusu 2009 sec. III, binned, for the point (origin, normal n) and
+/// each of the m neighbours of `b`; theta bin -1 where a pair is undefined (coincident points, or
+/// the connecting line parallel to the chosen normal). One branch-free loop, vectorised.
+/// |c2| - |c1| below this is a tie (float rounding of unit-vector dot products is ~2e-7).
+constexpr float kTie = 1e-6f;
+
+GEOREG_MULTIVERSION
+void pair_feature_bins(float n0x, float n0y, float n0z, std::size_t m, NeighbourBatch& b) {
+  const float* __restrict dx = b.dx.data();
+  const float* __restrict dy = b.dy.data();
+  const float* __restrict dz = b.dz.data();
+  const float* __restrict nx = b.nx.data();
+  const float* __restrict ny = b.ny.data();
+  const float* __restrict nz = b.nz.data();
+  std::int32_t* __restrict bt = b.theta.data();
+  std::int32_t* __restrict ba = b.alpha.data();
+  std::int32_t* __restrict bp = b.phi.data();
+  for (std::size_t j = 0; j < m; ++j) {
+    const float dist = std::sqrt(dx[j] * dx[j] + dy[j] * dy[j] + dz[j] * dz[j]);
+    const float inv = dist > 0.0f ? 1.0f / dist : 0.0f;
+    float ex = dx[j] * inv, ey = dy[j] * inv, ez = dz[j] * inv;
+    const float c1 = n0x * ex + n0y * ey + n0z * ez, c2 = nx[j] * ex + ny[j] * ey + nz[j] * ez;
+    // The source is the point whose normal is closer to the connecting line, so the frame does
+    // not depend on the (arbitrary) order in which the pair is met. Near-ties (|c1| = |c2| to
+    // kTie: equal normals, common on planes where neighbourhoods coincide) keep the given order;
+    // deciding them by the last bits would flip phi's sign with rounding.
+    const bool swap = std::fabs(c2) - std::fabs(c1) > kTie;
+    const float ux = swap ? nx[j] : n0x, uy = swap ? ny[j] : n0y, uz = swap ? nz[j] : n0z;
+    const float tx = swap ? n0x : nx[j], ty = swap ? n0y : ny[j], tz = swap ? n0z : nz[j];
+    ex = swap ? -ex : ex, ey = swap ? -ey : ey, ez = swap ? -ez : ez;
+    const float phi = swap ? -c2 : c1;
+    // Darboux frame u = n_s, v = d x u (PCL's sign), w = u x v.
+    float vx = ey * uz - ez * uy, vy = ez * ux - ex * uz, vz = ex * uy - ey * ux;
+    const float vn = std::sqrt(vx * vx + vy * vy + vz * vz);
+    const bool defined = dist > 0.0f && vn > 1e-6f;
+    const float vinv = defined ? 1.0f / vn : 0.0f;
+    vx *= vinv, vy *= vinv, vz *= vinv;
+    const float wx = uy * vz - uz * vy, wy = uz * vx - ux * vz, wz = ux * vy - uy * vx;
+    const float alpha = vx * tx + vy * ty + vz * tz;
+    const float theta = atan2_approx(wx * tx + wy * ty + wz * tz, ux * tx + uy * ty + uz * tz);
+    bt[j] = defined ? bin_of(theta, -kPi, kPi) : -1;
+    ba[j] = bin_of(alpha, -1.0f, 1.0f);
+    bp[j] = bin_of(phi, -1.0f, 1.0f);
   }
-  Eigen::Vector3d v = d.cross(*u);
-  const double vn = v.norm();
-  if (vn <= 1e-12) return false;
-  v /= vn;
-  const Eigen::Vector3d w = u->cross(v);
-  alpha = v.dot(*nt);
-  theta = std::atan2(w.dot(*nt), u->dot(*nt));
-  return true;
 }
 
 }  // namespace
@@ -119,31 +169,42 @@ std::vector<FpfhDescriptor> compute_fpfh(const KdTree& tree, const std::vector<E
 #pragma omp parallel num_threads(options.threads)
   {
     std::vector<double> d2(k);
+    NeighbourBatch batch(k);
 #pragma omp for schedule(static)
     for (long il = 0; il < ln; ++il) {
       const std::size_t i = static_cast<std::size_t>(il);
       std::uint32_t* idx = nbr.data() + i * k;
-      const std::size_t found = tree.knn(points[i], k, idx, d2.data(), r2);
+      const std::size_t found = tree.knn_unordered(points[i], k, idx, d2.data(), r2);
       nbr_count[i] = static_cast<std::uint32_t>(found);
       for (std::size_t j = 0; j < found; ++j) nbr_dist[i * k + j] = static_cast<float>(std::sqrt(d2[j]));
 
-      // SPFH (Rusu 2009 sec. IV step 1): the point against each of its neighbours.
-      std::array<double, kFpfhDim> h{};
+      // SPFH (Rusu 2009 sec. IV step 1): the point against each of its neighbours with a normal.
+      std::array<std::int32_t, kFpfhDim> h{};
       int pairs = 0;
       if (normals[i].squaredNorm() > 0.0) {
+        std::size_t m = 0;
         for (std::size_t j = 0; j < found; ++j) {
           const std::uint32_t q = idx[j];
           if (q == i || normals[q].squaredNorm() == 0.0) continue;
-          double theta, alpha, phi;
-          if (!pair_features(points[i], normals[i], points[q], normals[q], theta, alpha, phi)) continue;
-          ++h[bin_of(theta, -kPi, kPi)];
-          ++h[kFpfhBins + bin_of(alpha, -1.0, 1.0)];
-          ++h[2 * kFpfhBins + bin_of(phi, -1.0, 1.0)];
+          const Eigen::Vector3d d = points[q] - points[i];
+          batch.dx[m] = static_cast<float>(d.x()), batch.dy[m] = static_cast<float>(d.y());
+          batch.dz[m] = static_cast<float>(d.z());
+          batch.nx[m] = static_cast<float>(normals[q].x()), batch.ny[m] = static_cast<float>(normals[q].y());
+          batch.nz[m] = static_cast<float>(normals[q].z());
+          ++m;
+        }
+        pair_feature_bins(static_cast<float>(normals[i].x()), static_cast<float>(normals[i].y()),
+                          static_cast<float>(normals[i].z()), m, batch);
+        for (std::size_t j = 0; j < m; ++j) {
+          if (batch.theta[j] < 0) continue;
+          ++h[batch.theta[j]];
+          ++h[kFpfhBins + batch.alpha[j]];
+          ++h[2 * kFpfhBins + batch.phi[j]];
           ++pairs;
         }
       }
-      const double scale = pairs > 0 ? 100.0 / pairs : 0.0;
-      for (int b = 0; b < kFpfhDim; ++b) spfh[i][b] = static_cast<float>(h[b] * scale);
+      const float scale = pairs > 0 ? 100.0f / pairs : 0.0f;
+      for (int b = 0; b < kFpfhDim; ++b) spfh[i][b] = static_cast<float>(h[b]) * scale;
     }
   }
 

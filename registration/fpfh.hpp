@@ -15,6 +15,12 @@
 // angles above change sign with a flipped normal, so a consistent orientation is what makes the
 // descriptor repeatable between two scans.
 //
+// The pair features are computed in float in one vectorised loop per point (multiversion.hpp),
+// with a polynomial atan2 (1.2e-7 rad); against a double-precision evaluation with std::atan2
+// descriptors agree to ~1e-7 relative except where a pair sits on a bin edge (test_coarse_
+// registration, Fpfh.AgreesWithTheDefinitionInDoublePrecision). A near-tie in the choice of the
+// source point (equal normals) keeps the given order, so rounding cannot flip phi's sign.
+//
 // Every point's output depends only on its neighbourhood, so results are bit-identical for any
 // thread count. Neighbour lists are found once and kept in flat arrays (no allocation per point;
 // n * max_neighbors * 8 bytes: 2 MB for 2.6k keypoints at the default 100, 80 MB for 100k).

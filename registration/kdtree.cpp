@@ -117,4 +117,49 @@ std::size_t KdTree::knn(const Eigen::Vector3d& query, std::size_t k, std::uint32
   return count;
 }
 
+namespace {
+
+/// Restores the max-heap property (on squared distance) below `at` in the caller's two parallel
+/// arrays, so that k-NN queries need no memory of their own.
+void sift_down(std::uint32_t* idx, double* d, std::size_t at, std::size_t n) {
+  for (;;) {
+    std::size_t top = at;
+    const std::size_t l = 2 * at + 1, r = l + 1;
+    if (l < n && d[l] > d[top]) top = l;
+    if (r < n && d[r] > d[top]) top = r;
+    if (top == at) return;
+    std::swap(d[at], d[top]);
+    std::swap(idx[at], idx[top]);
+    at = top;
+  }
+}
+
+}  // namespace
+
+std::size_t KdTree::knn_unordered(const Eigen::Vector3d& query, std::size_t k, std::uint32_t* indices,
+                                  double* sq_dists, double max_sq) const {
+  if (nodes_.empty() || k == 0) return 0;
+  std::size_t count = 0;
+  double bound = max_sq;
+  // Appended as found until k are held (the bound stays max_sq); from then on the k form a
+  // max-heap whose top is the bound, and a nearer candidate replaces the top in O(log k).
+  search(0, query.data(), bound, [&](std::uint32_t i, double d) {
+    if (count < k) {
+      sq_dists[count] = d;
+      indices[count] = i;
+      if (++count == k) {
+        for (std::size_t m = k / 2; m-- > 0;) sift_down(indices, sq_dists, m, k);
+        bound = sq_dists[0];
+      }
+      return;
+    }
+    sq_dists[0] = d;
+    indices[0] = i;
+    sift_down(indices, sq_dists, 0, k);
+    bound = sq_dists[0];
+  });
+  for (std::size_t m = 0; m < count; ++m) indices[m] = original_[indices[m]];
+  return count;
+}
+
 }  // namespace georeg::registration

@@ -43,6 +43,12 @@ class KdTree {
   std::size_t knn(const Eigen::Vector3d& query, std::size_t k, std::uint32_t* indices, double* sq_dists,
                   double max_sq = std::numeric_limits<double>::infinity()) const;
 
+  /// The same set as knn() (up to ties at the k-th distance), in no particular order: for
+  /// callers that only sum over the neighbourhood (normals, FPFH). With a radius that usually
+  /// holds fewer than k points it skips knn()'s sorted insertion, which costs O(k) per candidate.
+  std::size_t knn_unordered(const Eigen::Vector3d& query, std::size_t k, std::uint32_t* indices, double* sq_dists,
+                            double max_sq = std::numeric_limits<double>::infinity()) const;
+
  private:
   struct Node {
     double split;        // inner: splitting value

@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <random>
 
@@ -193,6 +194,72 @@ TEST(Fpfh, InvariantUnderRigidMotion) {
   }
 }
 
+// The float, vectorised kernel against Rusu 2009 eq. 3 evaluated directly in double with
+// std::atan2, over the same neighbourhoods (k nearest within the radius) and the same tie rule.
+TEST(Fpfh, AgreesWithTheDefinitionInDoublePrecision) {
+  const std::vector<Eigen::Vector3d> pts = downsampled(hdl32().target, 0.5);
+  const KdTree tree(pts);
+  const auto normals = estimate_normals(tree, {});
+  const FpfhOptions fo;
+  const auto fpfh = compute_fpfh(tree, normals, fo);
+  const auto neighbours = [&](std::size_t i) {
+    std::vector<std::uint32_t> idx(fo.max_neighbors);
+    std::vector<double> d2(fo.max_neighbors);
+    idx.resize(tree.knn(pts[i], idx.size(), idx.data(), d2.data(), fo.radius * fo.radius));
+    return idx;
+  };
+  const auto bin = [](double v, double lo, double hi) {
+    return std::clamp(static_cast<int>(std::floor(kFpfhBins * (v - lo) / (hi - lo))), 0, kFpfhBins - 1);
+  };
+  const auto spfh = [&](std::size_t i) {
+    std::array<double, kFpfhDim> h{};
+    int pairs = 0;
+    for (const std::uint32_t q : neighbours(i)) {
+      if (q == i || normals[q].squaredNorm() == 0.0) continue;
+      Eigen::Vector3d d = (pts[q] - pts[i]).normalized(), u = normals[i], t = normals[q];
+      double phi = u.dot(d);
+      if (std::abs(t.dot(d)) - std::abs(u.dot(d)) > 1e-6) std::swap(u, t), d = -d, phi = u.dot(d);  // fpfh.cpp's tie rule
+      const Eigen::Vector3d v = d.cross(u).normalized(), w = u.cross(v);
+      ++h[bin(std::atan2(w.dot(t), u.dot(t)), -M_PI, M_PI)];
+      ++h[kFpfhBins + bin(v.dot(t), -1.0, 1.0)];
+      ++h[2 * kFpfhBins + bin(phi, -1.0, 1.0)];
+      ++pairs;
+    }
+    for (double& x : h) x *= pairs > 0 ? 100.0 / pairs : 0.0;
+    return h;
+  };
+  std::vector<double> rel;
+  for (std::size_t i = 0; i < pts.size(); i += 13) {
+    if (normals[i].squaredNorm() == 0.0 || is_empty_descriptor(fpfh[i])) continue;
+    const auto own = spfh(i);
+    std::array<double, kFpfhDim> acc{};
+    for (const std::uint32_t q : neighbours(i)) {
+      if (q == i || normals[q].squaredNorm() == 0.0) continue;
+      const auto s = spfh(q);
+      for (int b = 0; b < kFpfhDim; ++b) acc[b] += s[b] / (pts[q] - pts[i]).norm();
+    }
+    double num = 0.0, den = 0.0;
+    for (int blk = 0; blk < 3; ++blk) {
+      double sum = 0.0;
+      for (int b = 0; b < kFpfhBins; ++b) sum += acc[blk * kFpfhBins + b];
+      for (int b = 0; b < kFpfhBins; ++b) {
+        const int m = blk * kFpfhBins + b;
+        const double ref = own[m] + (sum > 0.0 ? 100.0 * acc[m] / sum : 0.0);
+        num += (fpfh[i][m] - ref) * (fpfh[i][m] - ref);
+        den += ref * ref;
+      }
+    }
+    rel.push_back(std::sqrt(num / den));
+  }
+  ASSERT_GT(rel.size(), 150u);
+  // Float rounding only (measured 3e-8 median, 6e-8 at the 95th percentile) except where a pair
+  // sits within 1e-7 of a bin edge (2 of 158k pairs here, both at the theta = +-pi seam): its bin
+  // changes, which moves its point's and its neighbours' descriptors by up to ~1e-2 relative.
+  std::sort(rel.begin(), rel.end());
+  EXPECT_LT(rel[rel.size() * 95 / 100], 1e-6);
+  EXPECT_LT(rel[rel.size() * 99 / 100], 2e-2);
+}
+
 TEST(Fpfh, SameForAnyThreadCount) {
   const std::vector<Eigen::Vector3d> pts = downsampled(hdl32().target, 0.5);
   const KdTree tree(pts);
@@ -226,6 +293,60 @@ TEST(FeatureMatching, MutualNearestNeighboursOfPermutedDescriptors) {
   EXPECT_GT(m.size(), src.size() * 9 / 10);  // identical descriptors make a few pairs non-mutual
   EXPECT_EQ(exact, m.size());
   EXPECT_GE(twin + 5, m.size());
+}
+
+// The matcher against the definition: nearest neighbours by a plain double-precision scan.
+TEST(FeatureMatching, AgreesWithAPlainScanForAnyThreadCount) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(0.0f, 40.0f);
+  // Sizes off the kernel's multiples of 4 rows and 16 lanes, with a few empty descriptors.
+  std::vector<FpfhDescriptor> src(1001), tgt(837);
+  for (auto* set : {&src, &tgt})
+    for (std::size_t i = 0; i < set->size(); ++i)
+      for (auto& v : (*set)[i]) v = i % 97 == 5 ? 0.0f : u(rng);
+  const auto sq = [](const FpfhDescriptor& a, const FpfhDescriptor& b) {
+    double s = 0.0;
+    for (int d = 0; d < kFpfhDim; ++d) s += (double(a[d]) - b[d]) * (double(a[d]) - b[d]);
+    return s;
+  };
+  const auto nearest = [&](const FpfhDescriptor& q, const std::vector<FpfhDescriptor>& set, double* second) {
+    std::uint32_t best = 0;
+    double b1 = INFINITY, b2 = INFINITY;
+    for (std::uint32_t j = 0; j < set.size(); ++j) {
+      if (is_empty_descriptor(set[j])) continue;
+      const double d = sq(q, set[j]);
+      if (d < b1) b2 = b1, b1 = d, best = j;
+      else if (d < b2) b2 = d;
+    }
+    if (second) *second = b2;
+    return best;
+  };
+  for (const double ratio : {1.0, 0.9}) {
+    std::vector<FeatureCorrespondence> expected;
+    for (std::uint32_t i = 0; i < src.size(); ++i) {
+      if (is_empty_descriptor(src[i])) continue;
+      double second;
+      const std::uint32_t j = nearest(src[i], tgt, &second);
+      if (nearest(tgt[j], src, nullptr) != i) continue;
+      const double d1 = sq(src[i], tgt[j]);
+      if (ratio < 1.0 && !(d1 < ratio * ratio * second)) continue;
+      expected.push_back({i, j, static_cast<float>(std::sqrt(d1))});
+    }
+    ASSERT_GT(expected.size(), 20u);
+    for (const int threads : {1, 3}) {
+      MatchingOptions o;
+      o.ratio = ratio;
+      o.threads = threads;
+      const auto m = match_features(src, tgt, o);
+      ASSERT_EQ(m.size(), expected.size()) << "ratio " << ratio << ", threads " << threads;
+      for (std::size_t k = 0; k < m.size(); ++k) {
+        EXPECT_EQ(m[k].source, expected[k].source);
+        EXPECT_EQ(m[k].target, expected[k].target);
+        EXPECT_NEAR(m[k].distance, expected[k].distance, 1e-5 * expected[k].distance);
+      }
+    }
+  }
+  EXPECT_TRUE(match_features(src, std::vector<FpfhDescriptor>(3, FpfhDescriptor{})).empty());
 }
 
 TEST(MaxClique, CoreNumbersOfASmallGraph) {

@@ -198,6 +198,27 @@ TEST(KdTree, NearestAndKnnAgreeWithBruteForce) {
   }
 }
 
+TEST(KdTree, UnorderedKnnHoldsTheSameSetAsKnn) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-10, 10);
+  std::vector<Eigen::Vector3d> pts(3000);
+  for (auto& p : pts) p = {u(rng), u(rng), u(rng)};
+  const KdTree tree(pts);
+  std::uint32_t idx[40], idx_u[40];
+  double d2[40], d2_u[40];
+  for (int q = 0; q < 200; ++q) {
+    const Eigen::Vector3d query(u(rng), u(rng), u(rng));
+    for (const double bound : {std::numeric_limits<double>::infinity(), 4.0}) {  // full, and cut by a radius
+      const std::size_t n = tree.knn(query, 40, idx, d2, bound);
+      ASSERT_EQ(tree.knn_unordered(query, 40, idx_u, d2_u, bound), n);
+      std::vector<std::pair<double, std::uint32_t>> a, b;
+      for (std::size_t k = 0; k < n; ++k) a.emplace_back(d2[k], idx[k]), b.emplace_back(d2_u[k], idx_u[k]);
+      std::sort(b.begin(), b.end());
+      EXPECT_EQ(a, b);
+    }
+  }
+}
+
 TEST(VoxelMap, NearestAgreesWithBruteForceWithinOneCell) {
   std::mt19937 rng(8);
   std::uniform_real_distribution<double> u(-10, 10);
