@@ -10,6 +10,7 @@
 #include "trajectory/ins_smoother.hpp"
 #include "trajectory/pose_trajectory_io.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -110,6 +111,22 @@ int run_trajectory(const TrajectoryArgs& a) {
   std::printf("  odometer scale error %.5f +- %.5f, mounting pitch %.2f yaw %.2f deg, gyro bias %.5f %.5f %.5f rad/s\n",
               n.odometer_scale_error, sd(ins::kOdoScale), n.mount_pitch_yaw.x() * 180.0 / M_PI,
               n.mount_pitch_yaw.y() * 180.0 / M_PI, n.gyro_bias.x(), n.gyro_bias.y(), n.gyro_bias.z());
+  if (!s.variance_components.empty()) {
+    const std::string vce_log = std::filesystem::path(a.out).replace_extension(".variance.csv").string();
+    tj::write_variance_components_csv(vce_log, s.variance_components);
+    // Pooled over the run: sum of v (R^-1 v) over sum of redundancy, per group.
+    std::map<std::string, std::array<double, 3>> pooled;  // weighted sum, redundancy, rejected windows
+    for (const auto& w : s.variance_components) {
+      if (w.variance_factor_sd == 0.0) continue;  // window with too little redundancy
+      auto& p = pooled[tj::to_string(w.group)];
+      p[0] += w.weighted_sum, p[1] += w.redundancy, p[2] += !w.passed;
+    }
+    for (const auto& [group, p] : pooled)
+      std::printf("  variance factor %-14s %.3f +- %.3f (sigma x %.2f), %g windows rejected\n", group.c_str(),
+                  p[0] / p[1], p[0] / p[1] * std::sqrt(2.0 / p[1]), std::sqrt(p[0] / p[1]), p[2]);
+    std::printf("  wrote %s, %s and %s\n", a.out.c_str(), log.c_str(), vce_log.c_str());
+    return 0;
+  }
   std::printf("  wrote %s and %s\n", a.out.c_str(), log.c_str());
   return 0;
 }

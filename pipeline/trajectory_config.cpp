@@ -98,7 +98,10 @@ TrajectoryConfig load_trajectory_config(const std::string& yaml_path, const std:
   r.keys(gnss, "gnss", {"file", "columns", "sigma_m", "lever_arm_m", "lever_arm_sigma_m", "latency_s", "latency_sigma_s",
                         "outage_s"});
   if (const YAML::Node t = root["tests"]) {
-    r.keys(t, "tests", {"alpha_global", "alpha_local", "power", "snooping", "system_noise_inflation"});
+    r.keys(t, "tests", {"alpha_global", "alpha_local", "power", "snooping", "system_noise_inflation",
+                        "variance_components"});
+    if (const YAML::Node v = t["variance_components"])
+      r.keys(v, "tests.variance_components", {"window_s", "adapt", "min_redundancy", "alpha", "max_factor"});
   }
   TrajectoryConfig c;
   c.path = yaml_path;
@@ -197,6 +200,16 @@ TrajectoryConfig load_trajectory_config(const std::string& yaml_path, const std:
     o.tests.power = r.number(t, "tests", "power", o.tests.power);
     o.tests.snooping = r.flag(t, "tests", "snooping", o.tests.snooping);
     o.system_noise_inflation = r.number(t, "tests", "system_noise_inflation", o.system_noise_inflation);
+    if (const YAML::Node v = t["variance_components"]) {
+      const char* key = "tests.variance_components";
+      auto& vc = o.variance_components;
+      vc.enabled = true;
+      vc.window_s = r.number(v, key, "window_s", vc.window_s);
+      vc.adapt = r.flag(v, key, "adapt", vc.adapt);
+      vc.min_redundancy = r.number(v, key, "min_redundancy", vc.min_redundancy);
+      vc.alpha = r.number(v, key, "alpha", vc.alpha);
+      vc.max_factor = r.number(v, key, "max_factor", vc.max_factor);
+    }
   }
   try {
     o.validate();

@@ -31,7 +31,9 @@
 //     outage_s: [20, 40]               # optional: GNSS ignored in this window, seconds after the
 //                                      # first IMU sample (outage studies)
 //   tests: {alpha_global: 0.01, alpha_local: 0.001, power: 0.8, snooping: true,
-//           system_noise_inflation: 10}
+//           system_noise_inflation: 10,
+//           variance_components: {window_s: 60, adapt: false,   # optional: VCE per sensor group
+//                                 min_redundancy: 5, alpha: 0.01, max_factor: 100}}
 // `--set key.path=value` overrides any key before it is interpreted (the value is parsed as YAML,
 // so `--set gnss.sigma_m=[2,2,4]` works).
 

@@ -28,6 +28,7 @@ add_library(georeg_trajectory
   ins_smoother.cpp
   ins_state.cpp
   kalman_update.cpp
+  variance_components.cpp
   latency.cpp
   navigation_solution.cpp
   npy.cpp

@@ -75,7 +75,8 @@ class ForwardFilter {
   ForwardFilter(const InsInputs& in, const InsOptions& opt, InsSolution& sol)
       : in_(in), opt_(opt), sol_(sol), frame_(sol.frame), moving_(moving_states(opt)),
         gnss_(increasing(in.gnss, sol.gnss_dropped)), vel_(increasing(in.gnss_velocity, sol.gnss_velocity_dropped)),
-        odo_(speed_windows(increasing(in.odometer, sol.odometer_dropped), opt.odometer_interval_s)) {}
+        odo_(speed_windows(increasing(in.odometer, sol.odometer_dropped), opt.odometer_interval_s)),
+        vce_(opt.variance_components) {}
 
   void run(const Progress& progress) {
     const std::vector<ImuSample> imu = increasing(in_.imu, sol_.imu_samples_dropped, [](const ImuSample& s) {
@@ -107,6 +108,10 @@ class ForwardFilter {
       if (progress && i % report_every == 0) progress(static_cast<double>(i) / static_cast<double>(imu.size()));
     }
     if (x_.nav.t_s > t_cov_) propagate_covariance(corrected(raw_cur));
+    if (opt_.variance_components.enabled) {
+      vce_.finish(x_.nav.t_s);
+      sol_.variance_components = vce_.windows();
+    }
     if (progress) progress(1.0);
   }
 
@@ -458,9 +463,10 @@ class ForwardFilter {
     H.block<3, 1>(0, kGnssLatency) = -x_.nav.v_t;  // z(stamp) = r(stamp - tau): dr = -v dtau
     // Fix sigmas are local east/north/up; rotate them into t (identity near the origin).
     const Eigen::Matrix3d R_t_enu = frame_.R_enu_t(fix.p_t).transpose();
-    const Eigen::MatrixXd R = R_t_enu * fix.sigma_m.cwiseAbs2().asDiagonal() * R_t_enu.transpose();
+    const Eigen::MatrixXd R = R_t_enu * fix.sigma_m.cwiseAbs2().asDiagonal() * R_t_enu.transpose() *
+                              vce_.factor(ObservationGroup::GnssPosition);
     const Eigen::VectorXd d = fix.p_t - (x_.nav.p_t + lever_t);
-    update(InsUpdateRecord::Sensor::GnssPosition, index, d, H, R);
+    update(InsUpdateRecord::Sensor::GnssPosition, index, d, H, R, std::vector<ObservationGroup>(3, ObservationGroup::GnssPosition));
   }
 
   void update_gnss_velocity(const InsInputs::Velocity& vel, std::size_t index) {
@@ -468,8 +474,9 @@ class ForwardFilter {
     const Eigen::Matrix3d R_enu_t = frame_.R_enu_t(x_.nav.p_t);
     H.block<2, 3>(0, kVel) = R_enu_t.topRows<2>();
     const Eigen::VectorXd d = vel.v_en - (R_enu_t * x_.nav.v_t).head<2>();
-    const Eigen::MatrixXd R = Eigen::Matrix2d::Identity() * (vel.sigma_mps * vel.sigma_mps);
-    update(InsUpdateRecord::Sensor::GnssVelocity, index, d, H, R);
+    const Eigen::MatrixXd R = Eigen::Matrix2d::Identity() * (vel.sigma_mps * vel.sigma_mps) *
+                              vce_.factor(ObservationGroup::GnssVelocity);
+    update(InsUpdateRecord::Sensor::GnssVelocity, index, d, H, R, std::vector<ObservationGroup>(2, ObservationGroup::GnssVelocity));
   }
 
   /// Odometer speed along the vehicle x axis and the non-holonomic constraints (zero vehicle-frame
@@ -479,8 +486,9 @@ class ForwardFilter {
       Eigen::MatrixXd H = Eigen::MatrixXd::Zero(3, kNumStates);
       H.block<3, 3>(0, kVel).setIdentity();
       const Eigen::VectorXd d = -x_.nav.v_t;
-      const Eigen::MatrixXd R = Eigen::Matrix3d::Identity() * (opt_.zupt_sigma_mps * opt_.zupt_sigma_mps);
-      update(InsUpdateRecord::Sensor::Zupt, w.first_index, d, H, R);
+      const Eigen::MatrixXd R = Eigen::Matrix3d::Identity() * (opt_.zupt_sigma_mps * opt_.zupt_sigma_mps) *
+                                vce_.factor(ObservationGroup::Zupt);
+      update(InsUpdateRecord::Sensor::Zupt, w.first_index, d, H, R, std::vector<ObservationGroup>(3, ObservationGroup::Zupt));
       return;
     }
     if (!opt_.use_odometer && !opt_.use_nhc) return;
@@ -506,27 +514,29 @@ class ForwardFilter {
     Eigen::MatrixXd H(n, kNumStates);
     Eigen::VectorXd d(n);
     Eigen::MatrixXd R = Eigen::MatrixXd::Zero(n, n);
+    std::vector<ObservationGroup> groups(static_cast<std::size_t>(n), ObservationGroup::NonHolonomic);
     for (Eigen::Index r = 0; r < n; ++r) {
       const int row = rows[static_cast<std::size_t>(r)];
       if (row == 0) {
         H.row(r) = J.row(0) / scale;
         H(r, kOdoScale) = -v_vehicle.x() / (scale * scale);
         d(r) = w.speed_mps - v_vehicle.x() / scale;
-        R(r, r) = opt_.odometer_sigma_mps * opt_.odometer_sigma_mps;
+        R(r, r) = opt_.odometer_sigma_mps * opt_.odometer_sigma_mps * vce_.factor(ObservationGroup::OdometerSpeed);
+        groups[static_cast<std::size_t>(r)] = ObservationGroup::OdometerSpeed;
       } else {
         H.row(r) = J.row(row);
         d(r) = -v_vehicle(row);
-        R(r, r) = opt_.nhc_sigma_mps * opt_.nhc_sigma_mps;
+        R(r, r) = opt_.nhc_sigma_mps * opt_.nhc_sigma_mps * vce_.factor(ObservationGroup::NonHolonomic);
       }
     }
-    update(InsUpdateRecord::Sensor::Odometer, w.first_index, d, H, R);
+    update(InsUpdateRecord::Sensor::Odometer, w.first_index, d, H, R, groups);
   }
 
   /// The tested update of the current epoch; if its global test fails and data snooping finds no
   /// single culprit, the system model is suspected: the epoch's prediction is repeated with the
   /// process noise inflated and the update done again (once per epoch, before any other update).
   void update(InsUpdateRecord::Sensor sensor, std::size_t index, const Eigen::VectorXd& d, const Eigen::MatrixXd& H,
-              const Eigen::MatrixXd& R) {
+              const Eigen::MatrixXd& R, const std::vector<ObservationGroup>& groups) {
     InsEpoch& epoch = sol_.epochs.back();
     Eigen::VectorXd dx = Eigen::VectorXd::Zero(kNumStates);
     Eigen::MatrixXd P = P_;
@@ -555,6 +565,7 @@ class ForwardFilter {
     epoch.correction += dxs;
     epoch.nominal = x_;
     epoch.P = P_;
+    if (opt_.variance_components.enabled) vce_.add(record.t_s, groups, record.test);
     sol_.updates.push_back(std::move(record));
   }
 
@@ -572,6 +583,7 @@ class ForwardFilter {
   std::size_t next_gnss_ = 0, next_vel_ = 0, next_odo_ = 0;
   static constexpr std::size_t kMaxGnssExclusionRun = 5;
   std::size_t gnss_exclusion_run_ = 0;
+  VarianceComponentEstimator vce_;
 };
 
 }  // namespace
@@ -610,6 +622,8 @@ void InsOptions::validate() const {
   require_positive(max_covariance_step_s, "max_covariance_step");
   require_positive(alignment_window_s, "alignment_window");
   require_positive(alignment_min_speed_mps, "alignment_min_speed");
+  if (const std::string why = variance_components.validate(); !why.empty())
+    throw std::invalid_argument("ins options: variance_components." + why);
   if (!(system_noise_inflation >= 1.0))
     throw std::invalid_argument("ins options: system_noise_inflation must be >= 1");
   if (!gyro_bias.allFinite() || !accel_bias.allFinite() || !gnss_lever_arm_m.allFinite() ||

@@ -21,6 +21,7 @@
 #include "trajectory/ins_state.hpp"
 #include "trajectory/kalman_update.hpp"
 #include "trajectory/strapdown.hpp"
+#include "trajectory/variance_components.hpp"
 
 #include <functional>
 #include <string>
@@ -95,6 +96,7 @@ struct InsOptions {
   double alignment_min_speed_mps = 2.0;           ///< heading from GNSS course above this speed
   TestLevels tests;
   double system_noise_inflation = 10.0;           ///< Q factor after a failed system-model test
+  VarianceComponentOptions variance_components;   ///< per-sensor variance factors over windows
   /// Optional outage: GNSS (positions and velocities) between these times is ignored.
   double gnss_outage_start_s = 0.0, gnss_outage_end_s = 0.0;
 
@@ -134,6 +136,7 @@ struct InsSolution {
   std::size_t gnss_dropped = 0, gnss_velocity_dropped = 0, odometer_dropped = 0;  ///< time not increasing
   double alignment_time_s = 0.0;
   bool static_alignment = false;
+  std::vector<VarianceComponentWindow> variance_components;  ///< empty unless enabled
   explicit InsSolution(const TangentFrame& f) : frame(f) {}
 };
 

@@ -121,6 +121,8 @@ UpdateTest tested_update(Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<Eigen::Matrix
   t.dof = keep.size();
   t.final_statistic = statistic;
   t.final_critical = critical;
+  t.redundancy.assign(t.num_observations, 0.0);
+  t.weighted_residual.assign(t.num_observations, 0.0);
   if (keep.empty()) return t;  // every observation excluded: x and P untouched
 
   // Joseph-form update on the kept rows (Bucy & Joseph 1968): P+ = (I - K H) P- (I - K H)^T + K R K^T
@@ -139,6 +141,13 @@ UpdateTest tested_update(Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<Eigen::Matrix
   }
   const Eigen::LLT<Eigen::MatrixXd> llt(Qk);
   const Eigen::MatrixXd K = llt.solve(PHtk.transpose()).transpose();  // K = P- H^T Q_dd^-1
+  const Eigen::MatrixXd RQinv = llt.solve(Rk).transpose();            // R Q_dd^-1 (both symmetric)
+  const Eigen::VectorXd Qinv_d = llt.solve(dk);                       // = R^-1 v
+  const Eigen::VectorXd v = Rk * Qinv_d;
+  for (Eigen::Index i = 0; i < k; ++i) {
+    t.redundancy[static_cast<std::size_t>(keep[i])] = RQinv(i, i);
+    t.weighted_residual[static_cast<std::size_t>(keep[i])] = v(i) * Qinv_d(i);
+  }
   x += K * dk;
   const Eigen::MatrixXd IKH = Eigen::MatrixXd::Identity(m, m) - K * Hk;
   const Eigen::MatrixXd Pp = IKH * P * IKH.transpose() + K * Rk * K.transpose();

@@ -46,6 +46,12 @@ struct UpdateTest {
   std::vector<bool> excluded;        ///< true where data snooping removed the observation
   std::size_t num_excluded = 0;
   bool updated = false;              ///< false if every observation was excluded (state untouched)
+  /// Reliability of the kept observations (0 where excluded): redundancy numbers
+  /// r_i = (R Q_dd^-1)_ii in [0, 1], the share of an error in observation i that shows in its
+  /// residual (Foerstner 1979), and v_i (R^-1 v)_i with v = R Q_dd^-1 d the posterior residuals;
+  /// their sums over a group are what variance-component estimation needs (variance_components.hpp).
+  std::vector<double> redundancy;
+  std::vector<double> weighted_residual;
 };
 
 /// Tests d (innovation, size n) with H (n x m), R (n x n) against x (size m) and P (m x m), excludes

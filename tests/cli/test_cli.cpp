@@ -515,6 +515,20 @@ TEST_F(Cli, TrajectoryFromTheComma2k19ConfigThenEvaluate) {
   EXPECT_LE(j["heading_rms_deg"].get<double>(), 1.3);
 }
 
+// Variance-component estimation from the YAML (here by --set): a CSV of per-window factors and a
+// pooled factor per sensor group in the summary.
+TEST_F(Cli, TrajectoryVarianceComponentsWindowsAndPooledFactors) {
+  const std::string config = std::string(GEOREG_SOURCE_DIR) + "/examples/comma2k19.yaml";
+  const CliRun r = run("trajectory --config " + config + " --out " + path("vce.csv") +
+                       " --quiet --set 'tests.variance_components={window_s: 20}'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* group : {"variance factor gnss_position", "variance factor odometer_speed", "variance factor non_holonomic"})
+    EXPECT_NE(r.out.find(group), std::string::npos) << r.out;
+  const std::string csv = slurp(path("vce.variance.csv"));
+  EXPECT_EQ(csv.rfind("t_start_s,t_end_s,group,observations,redundancy,weighted_sum,variance_factor", 0), 0u) << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 3 * 3);  // 57 s: three 20 s windows x three groups
+}
+
 TEST_F(Cli, TrajectoryBadConfigurationNamesTheKey) {
   const std::string config = std::string(GEOREG_SOURCE_DIR) + "/examples/comma2k19.yaml";
   expect_error(run("trajectory --config " + config + " --out " + path("t.csv") + " --set gnss.lever_arm_sigmaa=1"),
@@ -523,6 +537,9 @@ TEST_F(Cli, TrajectoryBadConfigurationNamesTheKey) {
                {"'lidar'", "unknown key"});
   expect_error(run("trajectory --config " + config + " --out " + path("t.csv") + " --set gnss.sigma_m=[1,1]"),
                {"gnss.sigma_m", "three numbers"});
+  expect_error(run("trajectory --config " + config + " --out " + path("t.csv") +
+                   " --set 'tests.variance_components={window: 20}'"),
+               {"tests.variance_components.window", "unknown key"});
   InputDir in("cfg");
   std::string text = slurp(config);
   text.erase(text.find("  lever_arm_m:"), text.find('\n', text.find("  lever_arm_m:")) - text.find("  lever_arm_m:") + 1);

@@ -3,6 +3,7 @@ georeg_add_test(test_time_series SOURCES test_time_series.cpp LIBS georeg::traje
 georeg_add_test(test_statistics SOURCES test_statistics.cpp LIBS georeg::trajectory)
 georeg_add_test(test_calibration SOURCES test_calibration.cpp LIBS georeg::trajectory)
 georeg_add_test(test_kalman_update SOURCES test_kalman_update.cpp LIBS georeg::trajectory)
+georeg_add_test(test_variance_components SOURCES test_variance_components.cpp LIBS georeg::trajectory)
 georeg_add_test(test_ins_comma2k19 SOURCES test_ins_comma2k19.cpp LIBS georeg::pipeline)
 georeg_add_test(test_simulate SOURCES test_simulate.cpp LIBS georeg::trajectory)
 georeg_add_test(test_evaluate SOURCES test_evaluate.cpp LIBS georeg::trajectory)
