@@ -108,22 +108,33 @@ int run_trajectory(const TrajectoryArgs& a) {
   std::printf("  GNSS lever arm %.3f %.3f %.3f m (+- %.3f %.3f %.3f), latency %.3f +- %.3f s (prior from %s)\n",
               n.gnss_lever_arm.x(), n.gnss_lever_arm.y(), n.gnss_lever_arm.z(), sd(ins::kLeverArm), sd(ins::kLeverArm + 1),
               sd(ins::kLeverArm + 2), n.gnss_latency_s, sd(ins::kGnssLatency), c.latency_source.c_str());
-  std::printf("  odometer scale error %.5f +- %.5f, mounting pitch %.2f yaw %.2f deg, gyro bias %.5f %.5f %.5f rad/s\n",
+  std::printf("  odometer scale error %.5f +- %.5f, mounting pitch %.2f +- %.2f yaw %.2f +- %.2f deg, gyro bias %.5f "
+              "%.5f %.5f rad/s\n",
               n.odometer_scale_error, sd(ins::kOdoScale), n.mount_pitch_yaw.x() * 180.0 / M_PI,
-              n.mount_pitch_yaw.y() * 180.0 / M_PI, n.gyro_bias.x(), n.gyro_bias.y(), n.gyro_bias.z());
+              sd(ins::kMount) * 180.0 / M_PI, n.mount_pitch_yaw.y() * 180.0 / M_PI, sd(ins::kMount + 1) * 180.0 / M_PI,
+              n.gyro_bias.x(), n.gyro_bias.y(), n.gyro_bias.z());
   if (!s.variance_components.empty()) {
     const std::string vce_log = std::filesystem::path(a.out).replace_extension(".variance.csv").string();
     tj::write_variance_components_csv(vce_log, s.variance_components);
     // Pooled over the run: sum of v (R^-1 v) over sum of redundancy, per group.
-    std::map<std::string, std::array<double, 3>> pooled;  // weighted sum, redundancy, rejected windows
+    struct Pooled {
+      double weighted = 0.0, redundancy = 0.0, rho_sum = 0.0;
+      std::size_t windows = 0, rejected = 0, coloured = 0;
+    };
+    std::map<std::string, Pooled> pooled;
     for (const auto& w : s.variance_components) {
       if (w.variance_factor_sd == 0.0) continue;  // window with too little redundancy
-      auto& p = pooled[tj::to_string(w.group)];
-      p[0] += w.weighted_sum, p[1] += w.redundancy, p[2] += !w.passed;
+      Pooled& p = pooled[tj::to_string(w.group)];
+      p.weighted += w.weighted_sum, p.redundancy += w.redundancy, p.rho_sum += w.lag1_autocorrelation;
+      ++p.windows, p.rejected += !w.passed, p.coloured += !w.white;
     }
-    for (const auto& [group, p] : pooled)
-      std::printf("  variance factor %-14s %.3f +- %.3f (sigma x %.2f), %g windows rejected\n", group.c_str(),
-                  p[0] / p[1], p[0] / p[1] * std::sqrt(2.0 / p[1]), std::sqrt(p[0] / p[1]), p[2]);
+    for (const auto& [group, p] : pooled) {
+      const double f = p.weighted / p.redundancy;
+      std::printf("  variance factor %-14s %.3f +- %.3f (sigma x %.2f), rejected in %zu of %zu windows; "
+                  "innovation lag-1 correlation %.2f%s\n",
+                  group.c_str(), f, f * std::sqrt(2.0 / p.redundancy), std::sqrt(f), p.rejected, p.windows,
+                  p.rho_sum / p.windows, p.coloured ? " (not white: the factor is the white part only)" : "");
+    }
     std::printf("  wrote %s, %s and %s\n", a.out.c_str(), log.c_str(), vce_log.c_str());
     return 0;
   }

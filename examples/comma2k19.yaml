@@ -37,3 +37,6 @@ tests:
   power: 0.80
   snooping: true
   system_noise_inflation: 10
+  # Variance components per sensor group over 20 s windows (OUT.variance.csv). Here they show
+  # the u-blox errors are time-correlated (not white), so adaptation would refuse to shrink R.
+  variance_components: {window_s: 20, adapt: false}

@@ -47,9 +47,21 @@ void VarianceComponentEstimator::add(double t_s, const std::vector<ObservationGr
     t_start_s_ = t_s;
   }
   while (t_s >= t_start_s_ + options_.window_s) close(t_start_s_ + options_.window_s);
+  std::array<std::size_t, kNumObservationGroups> component{};
   for (std::size_t i = 0; i < groups.size(); ++i) {
-    if (test.excluded[i] || test.redundancy[i] <= 0.0) continue;
     const auto g = static_cast<std::size_t>(groups[i]);
+    const std::size_t c = component[g]++;
+    const bool used = !test.excluded[i] && test.redundancy[i] > 0.0;
+    if (c < kMaxComponents) {  // whiteness of the w-values, pairs of consecutive used values
+      if (used && have_last_[g][c]) {
+        lag_product_[g] += test.w[i] * last_w_[g][c];
+        lag_square_[g] += test.w[i] * test.w[i];
+        ++lag_pairs_[g];
+      }
+      have_last_[g][c] = used;
+      last_w_[g][c] = test.w[i];
+    }
+    if (!used) continue;
     redundancy_[g] += test.redundancy[i];
     weighted_[g] += test.weighted_residual[i];
     ++count_[g];
@@ -72,13 +84,21 @@ void VarianceComponentEstimator::close(double t_end_s) {
     w.redundancy = redundancy_[g];
     w.weighted_sum = weighted_[g];
     w.factor_in_use = w.factor_next = factor_[g];
+    w.lag1_pairs = lag_pairs_[g];
+    if (w.lag1_pairs > 0 && lag_square_[g] > 0.0) {
+      w.lag1_autocorrelation = lag_product_[g] / lag_square_[g];
+      w.white = std::abs(w.lag1_autocorrelation) * std::sqrt(static_cast<double>(w.lag1_pairs)) <=
+                io::normal_quantile(1.0 - 0.5 * options_.alpha);
+    }
     if (w.redundancy >= options_.min_redundancy) {
       w.variance_factor = w.weighted_sum / w.redundancy;
       w.variance_factor_sd = w.variance_factor * std::sqrt(2.0 / w.redundancy);
       w.chi2_lower = io::chi_square_quantile(0.5 * options_.alpha, w.redundancy);
       w.chi2_upper = io::chi_square_quantile(1.0 - 0.5 * options_.alpha, w.redundancy);
       w.passed = w.weighted_sum >= w.chi2_lower && w.weighted_sum <= w.chi2_upper;
-      if (options_.adapt && !w.passed) {
+      // Inflating R is always safe; shrinking it only on white innovations, where a factor below
+      // 1 means noise overstated, not time-correlated errors (same signature: both colour them).
+      if (options_.adapt && !w.passed && (w.white || w.variance_factor > 1.0)) {
         factor_[g] = std::clamp(factor_[g] * w.variance_factor, 1.0 / options_.max_factor, options_.max_factor);
         w.factor_next = factor_[g];
       }
@@ -90,13 +110,16 @@ void VarianceComponentEstimator::close(double t_end_s) {
   redundancy_.fill(0.0);
   weighted_.fill(0.0);
   count_.fill(0);
+  lag_product_.fill(0.0);
+  lag_square_.fill(0.0);
+  lag_pairs_.fill(0);
   t_start_s_ = t_end_s;
 }
 
 void write_variance_components_csv(const std::string& path, const std::vector<VarianceComponentWindow>& windows) {
   std::string text =
       "t_start_s,t_end_s,group,observations,redundancy,weighted_sum,variance_factor,variance_factor_sd,chi2_lower,"
-      "chi2_upper,passed,factor_in_use,factor_next\n";
+      "chi2_upper,passed,factor_in_use,factor_next,lag1_autocorrelation,lag1_pairs,white\n";
   for (const VarianceComponentWindow& w : windows) {
     for (double v : {w.t_start_s, w.t_end_s}) {
       io::append_number(text, v);
@@ -112,7 +135,9 @@ void write_variance_components_csv(const std::string& path, const std::vector<Va
     io::append_number(text, w.factor_in_use);
     text += ',';
     io::append_number(text, w.factor_next);
-    text += '\n';
+    text += ',';
+    io::append_number(text, w.lag1_autocorrelation);
+    text += ',' + std::to_string(w.lag1_pairs) + (w.white ? ",1\n" : ",0\n");
   }
   io::AtomicFile file(path);
   file.stream() << text;

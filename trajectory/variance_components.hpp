@@ -12,10 +12,19 @@
 // two-sided against chi^2(sum r) at alpha (Koch 1999, sec. 3.6.2; the residuals of successive
 // updates are taken as independent, which whitened innovations are under H0).
 //
-// Adaptation (optional): when a window's test rejects, the group's R is scaled by the estimate for
-// the windows that follow (factors multiply, clamped to [1/max_factor, max_factor] of the stated
-// R). Observations excluded by data snooping contribute nothing (r_i = 0), so outliers do not
-// inflate the estimate.
+// The estimate assumes white observation errors. Each window therefore also tests the whiteness
+// of the group's innovations (Mehra 1970, "On the identification of variances and adaptive Kalman
+// filtering", IEEE TAC 15(2)): the lag-1 autocorrelation rho of each observation's w-test values
+// between consecutive updates, |rho| sqrt(N) against N(0,1) at alpha. Time-correlated errors (a
+// receiver's own filter at 10 Hz) show as rho near 1 and a factor far below 1: the factor then
+// describes the white part only, not the error the filter must allow for.
+//
+// Adaptation (optional): when a window's factor test rejects, the group's R is scaled by the
+// estimate for the windows that follow - inflated always, shrunk only while the innovations are
+// white (an overstated R also colours them, so adaptation may stop short of shrinking it fully) (factors multiply, clamped to
+// [1/max_factor, max_factor] of the stated R); the fixed point is unbiased (one pass with a wrong
+// R is biased towards 1, since the gain uses that R). Observations excluded by data snooping
+// contribute nothing (r_i = 0), so outliers do not inflate the estimate.
 
 #include "trajectory/kalman_update.hpp"
 
@@ -53,6 +62,9 @@ struct VarianceComponentWindow {
   bool passed = true;
   double factor_in_use = 1.0;      ///< R scale during this window (relative to the stated R)
   double factor_next = 1.0;        ///< R scale for the next window
+  double lag1_autocorrelation = 0.0;  ///< rho of the w-values of consecutive updates
+  std::size_t lag1_pairs = 0;         ///< N
+  bool white = true;                  ///< |rho| sqrt(N) within N(0,1) at alpha
 };
 
 /// Accumulates the tested updates of a filter, closes windows and keeps every estimate.
@@ -78,6 +90,12 @@ class VarianceComponentEstimator {
   std::array<double, kNumObservationGroups> factor_;
   std::array<double, kNumObservationGroups> redundancy_{}, weighted_{};
   std::array<std::size_t, kNumObservationGroups> count_{};
+  // Whiteness: the previous update's w per group and component (up to 3 rows per group).
+  static constexpr std::size_t kMaxComponents = 3;
+  std::array<std::array<double, kMaxComponents>, kNumObservationGroups> last_w_{};
+  std::array<std::array<bool, kMaxComponents>, kNumObservationGroups> have_last_{};
+  std::array<double, kNumObservationGroups> lag_product_{}, lag_square_{};
+  std::array<std::size_t, kNumObservationGroups> lag_pairs_{};
   bool open_ = false;
   double t_start_s_ = 0.0;
   std::vector<VarianceComponentWindow> windows_;

@@ -122,7 +122,8 @@ TEST(InsComma2k19, FilterAndSmootherAgainstReference) {
   EXPECT_LE(forward.h_rms, 0.6);
   // Heading: the camera reference points 0.9 deg left of the course; the filter's IMU heading rests
   // on the weakly observable mounting yaw of a straight drive (its own sigma ~0.8 deg). Measured
-  // 1.09 deg, within 1.5 sigma; the issue asks 0.5 deg (left open, see docs/trajectory.md).
+  // 1.1 deg, within 1.5 sigma; the issue asks 0.5 deg against the camera, which sits ~1 deg off
+  // the IMU (docs/trajectory.md, "Heading on comma2k19").
   EXPECT_LE(smoothed.heading_rms_deg, 1.3);
   // Calibration states from the sensors: CAN speed is ~0.9 % low (README: 0.9914), the device
   // is pitched 3-4 deg in the car.
@@ -200,3 +201,32 @@ TEST(InsComma2k19, RawGyroBiasIsEstimated) {
   EXPECT_LE(e.h_rms, 0.6);
 }
 
+
+// Variance components on the real drive: the u-blox fixes (10 Hz, the receiver's own filter) have
+// strongly time-correlated errors, so the white part is a small fraction of the stated 1 m and the
+// innovations fail the whiteness test; adaptation must then leave R alone (shrinking it to the
+// white part made the horizontal RMS 2.1 m), and the solution is the one without VCE.
+TEST(InsComma2k19, VarianceComponentsSeeCorrelatedGnssAndDoNotAdaptToIt) {
+  const Drive d = load_drive(false);
+  const PoseTrajectory ref = read_reference();
+  InsOptions o = drive_options();
+  const Errors plain = evaluate(run_ins_filter(d.inputs, o, d.frame), ref);
+  o.variance_components.enabled = true;
+  o.variance_components.window_s = 20.0;
+  o.variance_components.adapt = true;
+  const InsSolution s = run_ins_filter(d.inputs, o, d.frame);
+  std::size_t gnss_windows = 0;
+  for (const auto& w : s.variance_components) {
+    if (w.group != ObservationGroup::GnssPosition) continue;
+    ++gnss_windows;
+    std::printf("GNSS window %.0f-%.0f s: variance factor %.3f +- %.3f, lag-1 correlation %.2f (%zu pairs)\n",
+                w.t_start_s - s.alignment_time_s, w.t_end_s - s.alignment_time_s, w.variance_factor,
+                w.variance_factor_sd, w.lag1_autocorrelation, w.lag1_pairs);
+    EXPECT_LT(w.variance_factor, 0.1);
+    EXPECT_GT(w.lag1_autocorrelation, 0.3);
+    EXPECT_FALSE(w.white);
+    EXPECT_EQ(w.factor_next, 1.0);
+  }
+  EXPECT_EQ(gnss_windows, 3u);
+  EXPECT_DOUBLE_EQ(evaluate(s, ref).h_rms, plain.h_rms);
+}
