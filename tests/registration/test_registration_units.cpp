@@ -168,7 +168,7 @@ TEST(Preprocess, RangeCropAndStatisticalOutliers) {
   for (const auto& p : clean.points) EXPECT_LT(p.norm(), 20.0);
 }
 
-TEST(KdTree, NearestAndKnnAgreeWithBruteForce) {
+TEST(KdTree, NearestKnnAndUnorderedKnnAgreeWithBruteForce) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-10, 10);
   std::vector<Eigen::Vector3d> pts(2000);
@@ -195,26 +195,16 @@ TEST(KdTree, NearestAndKnnAgreeWithBruteForce) {
     // A bound between the 6th and 7th distance keeps exactly six.
     ASSERT_EQ(tree.knn(query, 8, idx, d2, 0.5 * (brute[5].first + brute[6].first)), 6u);
     for (int k = 0; k < 6; ++k) EXPECT_EQ(idx[k], brute[k].second);
-  }
-}
-
-TEST(KdTree, UnorderedKnnHoldsTheSameSetAsKnn) {
-  std::mt19937 rng(9);
-  std::uniform_real_distribution<double> u(-10, 10);
-  std::vector<Eigen::Vector3d> pts(3000);
-  for (auto& p : pts) p = {u(rng), u(rng), u(rng)};
-  const KdTree tree(pts);
-  std::uint32_t idx[40], idx_u[40];
-  double d2[40], d2_u[40];
-  for (int q = 0; q < 200; ++q) {
-    const Eigen::Vector3d query(u(rng), u(rng), u(rng));
-    for (const double bound : {std::numeric_limits<double>::infinity(), 4.0}) {  // full, and cut by a radius
-      const std::size_t n = tree.knn(query, 40, idx, d2, bound);
-      ASSERT_EQ(tree.knn_unordered(query, 40, idx_u, d2_u, bound), n);
-      std::vector<std::pair<double, std::uint32_t>> a, b;
-      for (std::size_t k = 0; k < n; ++k) a.emplace_back(d2[k], idx[k]), b.emplace_back(d2_u[k], idx_u[k]);
-      std::sort(b.begin(), b.end());
-      EXPECT_EQ(a, b);
+    // knn_unordered: the same k nearest within the bound, in any order.
+    for (const double bound : {std::numeric_limits<double>::infinity(), 4.0}) {
+      std::uint32_t ui[40];
+      double ud[40];
+      std::vector<std::pair<double, std::uint32_t>> got, want;
+      for (std::size_t k = 0, n = tree.knn_unordered(query, 40, ui, ud, bound); k < n; ++k) got.emplace_back(ud[k], ui[k]);
+      for (const auto& b : brute)
+        if (b.first < bound && want.size() < 40) want.push_back(b);
+      std::sort(got.begin(), got.end());
+      EXPECT_EQ(got, want);
     }
   }
 }
