@@ -26,22 +26,44 @@ namespace tj = georeg::trajectory;
 
 struct TrajectoryArgs {
   std::string config, out, tests_log, model;  // model empty: the YAML's
+  std::string frame = "local";                  // local | utm | EPSG:<utm code>
   std::vector<std::string> overrides;
   bool smooth = false, quiet = false;
 };
 
+/// The output world frame: the filter's local ENU frame, the standard UTM zone of its origin, or
+/// a named WGS 84 / UTM zone.
+tj::WorldFrame output_frame(const std::string& frame, const tj::Geodetic& origin) {
+  tj::WorldFrame w;
+  if (frame == "local") {
+    w.kind = tj::WorldFrame::Kind::LocalEnu;
+    w.origin = origin;
+    return w;
+  }
+  if (frame == "utm") {
+    w.kind = tj::WorldFrame::Kind::Utm;
+    w.zone = tj::geodetic_to_utm(origin).zone;
+    return w;
+  }
+  w = tj::parse_world_frame(frame);
+  if (w.kind != tj::WorldFrame::Kind::Utm)
+    throw std::invalid_argument("--frame '" + frame + "': expected local, utm or EPSG:<WGS 84 / UTM code>");
+  return w;
+}
+
 /// The trajectory in the format of the file name: georeg CSV (.csv) with velocities and sigmas,
-/// or poses only (.tum, .txt, .kitti).
-void write_solution(const std::string& path, const tj::NavigationSolution& solution) {
-  if (tj::trajectory_format_from_path(path) == tj::TrajectoryFormat::GeoregCsv)
-    tj::write_navigation_csv(path, solution);
+/// or poses only (.tum, .txt, .kitti), in the --frame world frame.
+void write_solution(const TrajectoryArgs& a, const tj::WorldFrame& frame, const tj::NavigationSolution& local) {
+  const tj::NavigationSolution solution = tj::to_world_frame(local, frame);
+  if (tj::trajectory_format_from_path(a.out) == tj::TrajectoryFormat::GeoregCsv)
+    tj::write_navigation_csv(a.out, solution);
   else
-    tj::write_trajectory(path, tj::to_pose_trajectory(solution));
+    tj::write_trajectory(a.out, tj::to_pose_trajectory(solution));
 }
 
 int run_planar_model(const TrajectoryArgs& a, const pipeline::TrajectoryConfig& c, const std::string& log) {
   const pipeline::PlanarRun run = pipeline::run_planar(c, pipeline::planar_model_from_cli(c.model), a.smooth);
-  write_solution(a.out, run.solution);
+  write_solution(a, output_frame(a.frame, c.origin), run.solution);
   pipeline::write_planar_test_log(log, run);
   std::size_t updates = 0, failed = 0, excluded = 0, inflated = 0;
   for (const auto& e : run.epochs) {
@@ -66,6 +88,7 @@ int run_trajectory(const TrajectoryArgs& a) {
   std::vector<std::string> overrides = a.overrides;
   if (!a.model.empty()) overrides.push_back("model=" + a.model);
   const pipeline::TrajectoryConfig c = pipeline::load_trajectory_config(a.config, overrides);
+  const tj::WorldFrame out_frame = output_frame(a.frame, c.origin);  // checked before any work
   const std::string log = a.tests_log.empty() ? std::filesystem::path(a.out).replace_extension(".tests.csv").string() : a.tests_log;
   if (c.model != "ins") return run_planar_model(a, c, log);
   const tj::TangentFrame frame(c.origin);
@@ -75,7 +98,7 @@ int run_trajectory(const TrajectoryArgs& a) {
   if (!a.quiet) std::fprintf(stderr, "\n");
   if (a.smooth) tj::smooth_ins(s, c.options);
 
-  write_solution(a.out, tj::to_navigation_solution(s, c.time_scale));
+  write_solution(a, out_frame, tj::to_navigation_solution(s, c.time_scale));
   tj::write_ins_test_log(log, s);
 
   // Summary: epochs, rejections per sensor, final sigmas and calibration states.
@@ -154,6 +177,9 @@ void add_trajectory_command(CLI::App& app, Command& run) {
   cmd->add_option("--model", a->model, "ins (3-D error-state filter) or planar-straight|planar-circle|planar-kinematic; default: the YAML's model")
       ->check(CLI::IsMember({"ins", "planar-straight", "planar-circle", "planar-kinematic"}));
   cmd->add_option("--set", a->overrides, "override a YAML key: --set gnss.sigma_m=[2,2,4] (repeatable)");
+  cmd->add_option("--frame", a->frame, "output coordinates: local (ENU at the first fix), utm (its standard zone) or "
+                                      "EPSG:326zz / 327zz")
+      ->default_val("local");
   cmd->add_option("--tests-log", a->tests_log, "per-update test log CSV (default: OUT with .tests.csv)");
   cmd->add_flag("--quiet", a->quiet, "no progress on stderr");
   add_trajectory_evaluate_command(*cmd, run);

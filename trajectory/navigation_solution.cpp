@@ -142,30 +142,67 @@ Eigen::Matrix3d R_world_level(const WorldFrame& world, const Eigen::Vector3d& p_
   return Eigen::Matrix3d::Identity();
 }
 
-PoseTrajectory to_world_frame(const PoseTrajectory& traj, const WorldFrame& target) {
+namespace {
+
+/// Throws unless a conversion between the two frames has a geodetic meaning.
+void check_convertible(const std::string& name, const WorldFrame& source, const WorldFrame& target) {
   using K = WorldFrame::Kind;
-  if (traj.world.kind == K::Unspecified || target.kind == K::Unspecified) {
-    if (traj.world.kind == target.kind) return traj;
-    throw std::invalid_argument("trajectory '" + traj.name + "': cannot convert from world frame '" +
-                                world_frame_string(traj.world) + "' to '" + world_frame_string(target) +
+  if ((source.kind == K::Unspecified || target.kind == K::Unspecified) && source.kind != target.kind)
+    throw std::invalid_argument("trajectory '" + name + "': cannot convert from world frame '" +
+                                world_frame_string(source) + "' to '" + world_frame_string(target) +
                                 "': an unspecified frame has no geodetic meaning");
-  }
+}
+
+/// A point of `source` in `target`, and the rotation of the axes there.
+struct FrameChange {
+  Eigen::Vector3d p;
+  Eigen::Matrix3d R_target_source;
+};
+FrameChange change_frame(const WorldFrame& source, const WorldFrame& target, const Eigen::Vector3d& p_source) {
+  const EcefPose e = world_to_ecef(source, p_source);
+  const auto [p, R_target_ecef] = ecef_to_world(target, e.p);
+  return {p, R_target_ecef * e.R_ecef_world};
+}
+
+/// 1-sigma per axis through a rotation, as diagonal variances (correlations are not kept).
+Eigen::Vector3d rotated_sigmas(const Eigen::Matrix3d& R, const Eigen::Vector3d& sigma) {
+  const Eigen::Matrix3d cov = sigma.cwiseAbs2().asDiagonal();
+  return (R * cov * R.transpose()).diagonal().cwiseSqrt();
+}
+
+}  // namespace
+
+PoseTrajectory to_world_frame(const PoseTrajectory& traj, const WorldFrame& target) {
+  check_convertible(traj.name, traj.world, target);
   if (same_frame(traj.world, target)) return traj;  // exact: no round trip through ECEF
   PoseTrajectory out = traj;
   out.world = target;
   for (std::size_t i = 0; i < traj.size(); ++i) {
     const Eigen::Isometry3d& T = traj.T_world_body[i];
-    const EcefPose e = world_to_ecef(traj.world, T.translation());
-    const auto [p, R_target_ecef] = ecef_to_world(target, e.p);
-    const Eigen::Matrix3d R_target_source = R_target_ecef * e.R_ecef_world;
+    const FrameChange c = change_frame(traj.world, target, T.translation());
     Eigen::Isometry3d T_new = Eigen::Isometry3d::Identity();
-    T_new.translation() = p;
-    T_new.linear() = traj.has_attitude ? Eigen::Matrix3d(R_target_source * T.linear()) : Eigen::Matrix3d::Identity();
+    T_new.translation() = c.p;
+    T_new.linear() = traj.has_attitude ? Eigen::Matrix3d(c.R_target_source * T.linear()) : Eigen::Matrix3d::Identity();
     out.T_world_body[i] = T_new;
-    if (i < traj.sigma_position_m.size()) {
-      const Eigen::Matrix3d cov = traj.sigma_position_m[i].cwiseAbs2().asDiagonal();
-      out.sigma_position_m[i] = (R_target_source * cov * R_target_source.transpose()).diagonal().cwiseSqrt();
-    }
+    if (i < traj.sigma_position_m.size()) out.sigma_position_m[i] = rotated_sigmas(c.R_target_source, traj.sigma_position_m[i]);
+  }
+  return out;
+}
+
+NavigationSolution to_world_frame(const NavigationSolution& solution, const WorldFrame& target) {
+  if (target.kind == WorldFrame::Kind::Ecef)
+    throw std::invalid_argument("trajectory '" + solution.name + "': a navigation solution is E/N/U, never ECEF");
+  check_convertible(solution.name, solution.world, target);
+  if (same_frame(solution.world, target)) return solution;
+  NavigationSolution out = solution;
+  out.world = target;
+  for (NavigationEpoch& e : out.epochs) {
+    const FrameChange c = change_frame(solution.world, target, e.position_m);
+    e.position_m = c.p;
+    e.velocity_mps = c.R_target_source * e.velocity_mps;  // NaN stays NaN
+    e.sigma_position_m = rotated_sigmas(c.R_target_source, e.sigma_position_m);
+    e.sigma_velocity_mps = rotated_sigmas(c.R_target_source, e.sigma_velocity_mps);
+    // roll, pitch, heading and their sigmas are level-frame quantities (true heading): unchanged.
   }
   return out;
 }

@@ -92,6 +92,11 @@ struct NavigationSolution {
   std::size_t size() const { return epochs.size(); }
 };
 
+/// `solution` in `target` (LocalEnu, Utm or Unspecified-to-Unspecified): positions converted
+/// exactly through ECEF, velocities and position / velocity sigmas rotated into the new axes
+/// (sigmas as diagonal variances), roll / pitch / true heading unchanged (level-frame quantities).
+NavigationSolution to_world_frame(const NavigationSolution& solution, const WorldFrame& target);
+
 /// Poses of the solution: T_world_body = [R_world_level(p) * R_level_body(rph) | p]. When any
 /// epoch lacks attitude (a NaN angle) the result is positions-only (has_attitude = false,
 /// identity rotations). Sigmas are copied when every epoch has finite ones, else left empty.

@@ -529,6 +529,36 @@ TEST_F(Cli, TrajectoryVarianceComponentsWindowsAndPooledFactors) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 3 * 3);  // 57 s: three 20 s windows x three groups
 }
 
+// `--frame utm`: the same solution in WGS 84 / UTM zone 10 N (EPSG:32610 in the header, grid
+// coordinates of the San Francisco Peninsula), evaluated against the reference to the same figures.
+TEST_F(Cli, TrajectoryInUtmEvaluatesTheSame) {
+  const std::string config = std::string(GEOREG_SOURCE_DIR) + "/examples/comma2k19.yaml";
+  const std::string ref = data_path(kComma + "reference_pose.csv");
+  double h_rms[2];
+  for (int k = 0; k < 2; ++k) {
+    const std::string out = path(k ? "utm.csv" : "enu.csv");
+    const CliRun r = run("trajectory --config " + config + " --out " + out + " --quiet" + (k ? " --frame utm" : ""));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::ifstream in(out);
+    std::string world, time, header, row;
+    std::getline(in, world), std::getline(in, time), std::getline(in, header), std::getline(in, row);
+    if (k) {
+      EXPECT_EQ(world, "# world: EPSG:32610");
+      const double e = std::stod(row.substr(row.find(',') + 1));
+      EXPECT_GT(e, 5.4e5);
+      EXPECT_LT(e, 5.5e5);
+    } else {
+      EXPECT_EQ(world.rfind("# world: local_enu", 0), 0u) << world;
+    }
+    const CliRun e = run("trajectory evaluate --est " + out + " --ref " + ref + " --ref-format comma2k19 --out " +
+                         path(k ? "m_utm.json" : "m_enu.json"));
+    ASSERT_EQ(e.exit_code, 0) << e.err;
+    std::ifstream m(path(k ? "m_utm.json" : "m_enu.json"));
+    h_rms[k] = nlohmann::json::parse(m)["ate_h_rms_m"].get<double>();
+  }
+  EXPECT_NEAR(h_rms[1], h_rms[0], 1e-6);
+}
+
 TEST_F(Cli, TrajectoryBadConfigurationNamesTheKey) {
   const std::string config = std::string(GEOREG_SOURCE_DIR) + "/examples/comma2k19.yaml";
   expect_error(run("trajectory --config " + config + " --out " + path("t.csv") + " --set gnss.lever_arm_sigmaa=1"),
@@ -540,6 +570,8 @@ TEST_F(Cli, TrajectoryBadConfigurationNamesTheKey) {
   expect_error(run("trajectory --config " + config + " --out " + path("t.csv") +
                    " --set 'tests.variance_components={window: 20}'"),
                {"tests.variance_components.window", "unknown key"});
+  expect_error(run("trajectory --config " + config + " --out " + path("t.csv") + " --frame ecef"),
+               {"--frame 'ecef'", "expected local, utm or EPSG"});
   InputDir in("cfg");
   std::string text = slurp(config);
   text.erase(text.find("  lever_arm_m:"), text.find('\n', text.find("  lever_arm_m:")) - text.find("  lever_arm_m:") + 1);

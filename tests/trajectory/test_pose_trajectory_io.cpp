@@ -196,6 +196,42 @@ TEST(WorldFrames, ConversionsRoundTripAndStrings) {
   EXPECT_THROW(gt::to_world_frame(gt::PoseTrajectory{}, utm10()), std::invalid_argument);  // unspecified
 }
 
+// A navigation solution into UTM (the CLI's --frame utm): position exact, velocity rotated into
+// grid axes (a due-north velocity at +0.73 deg convergence gets a negative grid east component),
+// true heading unchanged; and back.
+TEST(WorldFrames, NavigationSolutionToUtmRotatesVelocitiesKeepsHeading) {
+  const gt::Geodetic g = gt::Geodetic::from_degrees(37.72, -121.8, 30.0);  // 1.2 deg east of zone 10's meridian
+  gt::WorldFrame here;
+  here.kind = gt::WorldFrame::Kind::LocalEnu;
+  here.origin = g;
+  gt::NavigationSolution s;
+  s.world = here;
+  gt::NavigationEpoch e;
+  e.rph_rad = Eigen::Vector3d(0.01, -0.02, 0.0);  // facing true north
+  e.velocity_mps = Eigen::Vector3d(0.0, 10.0, 0.0);
+  e.sigma_position_m = Eigen::Vector3d(0.1, 0.3, 0.5);
+  e.sigma_velocity_mps = Eigen::Vector3d(0.01, 0.03, 0.05);
+  e.sigma_rph_rad = Eigen::Vector3d(0.001, 0.002, 0.003);
+  s.epochs.push_back(e);
+  const gt::NavigationSolution u = gt::to_world_frame(s, utm10());
+  const gt::Utm ref = gt::geodetic_to_utm(g, 10);
+  const gt::NavigationEpoch& ue = u.epochs[0];
+  EXPECT_NEAR(ue.position_m.x(), ref.easting_m, 1e-6);
+  EXPECT_NEAR(ue.position_m.y(), ref.northing_m, 1e-6);
+  EXPECT_NEAR(ue.position_m.z(), 30.0, 1e-6);
+  EXPECT_NEAR(ue.velocity_mps.norm(), 10.0, 1e-9);
+  EXPECT_NEAR(std::atan2(ue.velocity_mps.x(), ue.velocity_mps.y()), -ref.convergence_rad, 1e-9);  // grid bearing
+  EXPECT_EQ(ue.rph_rad, e.rph_rad);
+  EXPECT_EQ(ue.sigma_rph_rad, e.sigma_rph_rad);
+  EXPECT_NEAR(ue.sigma_position_m.norm(), e.sigma_position_m.norm(), 1e-12);  // rotated, not scaled
+  const gt::NavigationEpoch back = gt::to_world_frame(u, here).epochs[0];
+  EXPECT_LT(back.position_m.norm(), 1e-6);
+  EXPECT_LT((back.velocity_mps - e.velocity_mps).norm(), 1e-9);
+  gt::WorldFrame ecef;
+  ecef.kind = gt::WorldFrame::Kind::Ecef;
+  EXPECT_THROW(gt::to_world_frame(s, ecef), std::invalid_argument);
+}
+
 // --- round trips ---------------------------------------------------------------------------------
 
 TEST_F(TrajectoryIo, TumRoundTripAtUtmScale) {
