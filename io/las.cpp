@@ -42,11 +42,6 @@ inline void st(char* p, T v) {
   std::memcpy(p, &v, sizeof(T));
 }
 
-// Absent fields are reset by copying this blank record: `p = LasPoint{}` compiled to one `rep stos`
-// per record (GCC 12, -O3), whose start-up cost was the largest item of the read path; the copy is
-// six vector stores (bench_las: LasReader::read_chunk ~45 -> ~110 M points/s).
-constexpr LasPoint kBlankPoint{};
-
 // One loop per format, the layout known at compile time: no per-point branches on the format and
 // no per-point calls, so the compiler turns each field into a load and a store.
 template <int F>
@@ -54,7 +49,7 @@ void decode_format(const char* src, std::size_t stride, std::size_t n, LasPoint*
   constexpr Layout L = kLayouts[F];
   for (std::size_t i = 0; i < n; ++i, src += stride) {
     LasPoint& p = out[i];
-    p = kBlankPoint;
+    p = kBlankLasPoint;  // absent fields: see kBlankLasPoint
     p.x = ld<std::int32_t>(src);
     p.y = ld<std::int32_t>(src + 4);
     p.z = ld<std::int32_t>(src + 8);

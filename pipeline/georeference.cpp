@@ -414,7 +414,7 @@ void encode_frame(Slot& s, std::size_t frame_index, const io::LasHeader& h, cons
   const std::uint16_t source_id = static_cast<std::uint16_t>(frame_index & 0xffffu);
   for (std::size_t k = 0; k < n; ++k) {
     io::LasPoint& p = s.las.records[k];
-    p = io::LasPoint{};
+    p = io::kBlankLasPoint;
     std::int32_t raw[3];
     for (int a = 0; a < 3; ++a) {
       const double v = std::round((g.world[k][a] - h.offset[a]) / h.scale[a]);
