@@ -192,10 +192,7 @@ PoseError pose_error(const Eigen::Isometry3d& T, const Eigen::Isometry3d& T_ref)
 /// identity, composed back.
 Eigen::Isometry3d refine(const io::PointCloud& source, const io::PointCloud& target, const Eigen::Isometry3d& T0,
                          const reg::RegistrationOptions& fine) {
-  io::PointCloud moved;
-  moved.points.reserve(source.size());
-  for (const auto& q : source.points) moved.points.push_back(T0 * q);
-  return reg::register_clouds(moved, target, Eigen::Isometry3d::Identity(), fine).T_target_source * T0;
+  return reg::register_clouds(source.transformed(T0), target, Eigen::Isometry3d::Identity(), fine).T_target_source * T0;
 }
 
 struct Row {
@@ -258,9 +255,7 @@ void run_pair(const PairSpec& p, int runs, int pcl_starts) {
   std::mt19937 rng(p.seed);
   for (int k = 0; k < runs; ++k) {
     const Eigen::Isometry3d P = p.perturb(rng);
-    io::PointCloud moved;
-    moved.points.reserve(p.source.size());
-    for (const auto& q : p.source.points) moved.points.push_back(P * q);
+    const io::PointCloud moved = p.source.transformed(P);
     // The viewpoint (scanner at the origin of each cloud's frame, as in the tests) moves with it.
     double prep_s, fpfh_s, prep_t, fpfh_t;
     const CoarseFeatures fs = describe(moved, P * co.source_viewpoint, co, prep_s, fpfh_s);

@@ -30,6 +30,14 @@ void PointCloud::check_consistent(const std::string& what) const {
   check_attribute(normals, n, "normals", what);
 }
 
+PointCloud PointCloud::transformed(const Eigen::Isometry3d& T_to_from) const {
+  PointCloud out = *this;
+  for (auto& p : out.points) p = T_to_from * p;
+  const Eigen::Matrix3d R = T_to_from.linear();
+  for (auto& n : out.normals) n = R * n;
+  return out;
+}
+
 PointCloud PointCloud::select(const std::vector<std::size_t>& indices) const {
   PointCloud out;
   select_attribute(points, out.points, indices);

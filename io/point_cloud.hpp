@@ -6,6 +6,7 @@
 // optional: each attribute vector is either empty (absent) or holds exactly one entry per point.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <array>
 #include <cstddef>
@@ -36,6 +37,10 @@ struct PointCloud {
 
   /// A cloud of the points at `indices` (in that order), attributes carried along.
   PointCloud select(const std::vector<std::size_t>& indices) const;
+
+  /// The cloud moved by the rigid transform T_to_from (points mapped, normals rotated, the other
+  /// attributes carried along unchanged).
+  PointCloud transformed(const Eigen::Isometry3d& T_to_from) const;
 
   /// Removes points with a non-finite coordinate; returns how many were removed.
   std::size_t remove_non_finite();

@@ -65,9 +65,7 @@ static void coarse_section(const io::PointCloud& source, const io::PointCloud& t
   std::vector<double> ms;
   for (int k = 0; k < options.coarse_starts; ++k) {
     const Eigen::Isometry3d P = reg::random_vehicle_pose(rng, 10.0, 10.0);
-    io::PointCloud moved;
-    moved.points.reserve(source.size());
-    for (const auto& p : source.points) moved.points.push_back(P * p);
+    const io::PointCloud moved = source.transformed(P);
     const auto t0 = std::chrono::steady_clock::now();
     const reg::CoarseToFineResult r = reg::coarse_to_fine(moved, target, co, fo);
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());

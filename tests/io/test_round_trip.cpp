@@ -197,3 +197,19 @@ TEST(Dispatch, InconsistentCloudIsRefused) {
 
 }  // namespace
 }  // namespace georeg::io
+
+TEST(PointCloud, TransformedMovesPointsRotatesNormalsKeepsAttributes) {
+  georeg::io::PointCloud c;
+  c.points = {{1, 0, 0}, {0, 2, 0}};
+  c.normals = {{0, 0, 1}, {1, 0, 0}};
+  c.intensity = {5.0f, 7.0f};
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(10, 20, 30);
+  const georeg::io::PointCloud m = c.transformed(T);
+  EXPECT_LT((m.points[0] - Eigen::Vector3d(11, 20, 30)).norm(), 1e-12);
+  EXPECT_LT((m.points[1] - Eigen::Vector3d(10, 20, 32)).norm(), 1e-12);
+  EXPECT_LT((m.normals[0] - Eigen::Vector3d(0, -1, 0)).norm(), 1e-12);  // rotated, not translated
+  EXPECT_LT((m.normals[1] - Eigen::Vector3d(1, 0, 0)).norm(), 1e-12);
+  EXPECT_EQ(m.intensity, c.intensity);
+}

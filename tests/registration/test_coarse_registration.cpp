@@ -13,6 +13,7 @@
 #include "registration/preprocess.hpp"
 #include "registration/registration.hpp"
 #include "registration/robust_global.hpp"
+#include "real_pairs.hpp"
 #include "test_data.hpp"
 #include "test_support.hpp"
 
@@ -34,35 +35,10 @@ bool long_tests() {
   return v && std::string(v) == "1";
 }
 
-io::PointCloud transformed(const io::PointCloud& c, const Eigen::Isometry3d& T) {
-  io::PointCloud out;
-  out.points.reserve(c.size());
-  for (const auto& p : c.points) out.points.push_back(T * p);
-  return out;
-}
 
-struct Pair {
-  io::PointCloud source, target;
-  Eigen::Isometry3d T_target_source;
-};
-
-const Pair& hdl32() {
-  static const Pair p = [] {
-    const std::string dir = test::data_path("pointclouds/hdl32_lidar_pair_koide/small_gicp/");
-    return Pair{io::read_point_cloud(dir + "source.ply"), io::read_point_cloud(dir + "target.ply"),
-                io::read_transform_text(dir + "T_target_source.txt")};
-  }();
-  return p;
-}
-
-const Pair& three_d_match() {
-  static const Pair p = [] {
-    const std::string dir = test::data_path("pointclouds/3dmatch_pair_geotransformer_demo/");
-    return Pair{io::read_point_cloud(dir + "src.ply"), io::read_point_cloud(dir + "ref.ply"),
-                io::read_transform_text(dir + "T_ref_src.txt")};
-  }();
-  return p;
-}
+using Pair = test::ScanPair;
+const Pair& hdl32() { return test::hdl32_pair(); }
+const Pair& three_d_match() { return test::three_d_match_pair(); }
 
 CoarseOptions hdl_coarse_options() { return CoarseOptions::for_voxel(0.5); }
 
@@ -102,7 +78,7 @@ Trials run_trials(const Pair& p, int runs, unsigned seed, const Perturb& perturb
   const Eigen::Vector3d viewpoint = co.source_viewpoint;
   for (int k = 0; k < runs; ++k) {
     const Eigen::Isometry3d P = perturb(rng);
-    const io::PointCloud moved = transformed(p.source, P);
+    const io::PointCloud moved = p.source.transformed(P);
     co.source_viewpoint = P * viewpoint;
     const auto t0 = std::chrono::steady_clock::now();
     const CoarseToFineResult res = coarse_to_fine(moved, p.target, co, fo);
@@ -536,7 +512,7 @@ TEST(CoarseRegistration, UtmScaleCoordinatesGiveTheSameRelativeTransform) {
   CoarseOptions co = hdl_coarse_options();
   const CoarseResult local = coarse_register(p.source, p.target, co);
   co.source_viewpoint = co.target_viewpoint = offset;
-  const CoarseResult utm = coarse_register(transformed(p.source, shift), transformed(p.target, shift), co);
+  const CoarseResult utm = coarse_register(p.source.transformed(shift), p.target.transformed(shift), co);
   ASSERT_TRUE(local.valid && utm.valid);
   const test::PoseError e = test::pose_error(shift.inverse() * utm.T_target_source * shift, local.T_target_source);
   EXPECT_LT(e.rotation_deg, 0.01);

@@ -4,6 +4,7 @@
 #include "io/matrix_text.hpp"
 #include "io/point_cloud_io.hpp"
 #include "registration/registration.hpp"
+#include "real_pairs.hpp"
 #include "test_data.hpp"
 #include "test_support.hpp"
 
@@ -17,19 +18,8 @@ using namespace georeg::registration;
 
 namespace {
 
-struct Pair {
-  io::PointCloud source, target;
-  Eigen::Isometry3d T_target_source;  // reference
-};
-
-const Pair& hdl32() {
-  static const Pair p = [] {
-    const std::string dir = test::data_path("pointclouds/hdl32_lidar_pair_koide/small_gicp/");
-    return Pair{io::read_point_cloud(dir + "source.ply"), io::read_point_cloud(dir + "target.ply"),
-                io::read_transform_text(dir + "T_target_source.txt")};
-  }();
-  return p;
-}
+using Pair = test::ScanPair;
+const Pair& hdl32() { return test::hdl32_pair(); }
 
 io::PointCloud translated(const io::PointCloud& c, const Eigen::Vector3d& t) {
   io::PointCloud out = c;

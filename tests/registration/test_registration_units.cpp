@@ -48,11 +48,6 @@ io::PointCloud simulated_scene(std::size_t n_per_part, unsigned seed, double noi
   return c;
 }
 
-io::PointCloud transformed(const io::PointCloud& c, const Eigen::Isometry3d& T) {
-  io::PointCloud out = c;
-  for (auto& p : out.points) p = T * p;
-  return out;
-}
 
 }  // namespace
 
@@ -265,7 +260,7 @@ TEST_P(ExactRecovery, RecoversKnownTransformOfSimulatedScene) {
   Eigen::Isometry3d T_true = Eigen::Isometry3d::Identity();
   T_true.linear() = Eigen::AngleAxisd(4.0 * M_PI / 180.0, Eigen::Vector3d(0.2, 0.3, 1).normalized()).toRotationMatrix();
   T_true.translation() << 0.25, -0.15, 0.05;
-  const io::PointCloud source = transformed(target, T_true.inverse());  // p_target = T_true p_source
+  const io::PointCloud source = target.transformed(T_true.inverse());  // p_target = T_true p_source
 
   RegistrationOptions opt;
   opt.method = GetParam();
@@ -303,7 +298,7 @@ TEST(Degenerate, SinglePlaneIsFlaggedForEveryMethod) {
     RegistrationOptions opt;
     opt.method = m;
     opt.voxel_size = 0.1;
-    const RegistrationResult r = register_clouds(transformed(plane, shift), plane, Eigen::Isometry3d::Identity(), opt);
+    const RegistrationResult r = register_clouds(plane.transformed(shift), plane, Eigen::Isometry3d::Identity(), opt);
     EXPECT_TRUE(r.degenerate) << method_name(m) << " ratio " << r.degeneracy_ratio;
     EXPECT_FALSE(r.converged) << method_name(m);
     EXPECT_EQ(r.covariance.norm(), 0.0) << method_name(m);
@@ -329,7 +324,7 @@ TEST(Degenerate, TooFewAndNonFinitePointsAreResultsNotCrashes) {
   // No overlap at all: reported, not a silent identity.
   Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
   far.translation() << 1000, 0, 0;
-  const RegistrationResult r = register_clouds(transformed(scene, far), scene, Eigen::Isometry3d::Identity(), opt);
+  const RegistrationResult r = register_clouds(scene.transformed(far), scene, Eigen::Isometry3d::Identity(), opt);
   EXPECT_FALSE(r.converged);
   EXPECT_EQ(r.termination, Termination::TooFewCorrespondences);
 }
@@ -362,7 +357,7 @@ TEST(CovarianceTruth, MonteCarloSpreadAgainstPredictedCovariance) {
     Matrix6d predicted = Matrix6d::Zero();
     for (int k = 0; k < n; ++k) {
       const io::PointCloud target = simulated_scene(2000, 100 + k, 0.005);
-      const io::PointCloud source = transformed(simulated_scene(2000, 500 + k, 0.005), T.inverse());
+      const io::PointCloud source = simulated_scene(2000, 500 + k, 0.005).transformed(T.inverse());
       RegistrationOptions opt;
       opt.method = m;
       opt.voxel_size = 0.1;
@@ -398,7 +393,7 @@ TEST(Determinism, ResultIsBitIdenticalForAnyThreadCount) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   T.translation() << 0.2, 0.1, 0.0;
-  const io::PointCloud source = transformed(simulated_scene(4000, 10, 0.01), T.inverse());
+  const io::PointCloud source = simulated_scene(4000, 10, 0.01).transformed(T.inverse());
   for (Method m : {Method::PointToPoint, Method::PointToPlane, Method::GICP, Method::NDT}) {
     RegistrationOptions opt;
     opt.method = m;
