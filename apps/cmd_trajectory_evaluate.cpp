@@ -32,6 +32,7 @@ struct EvaluateArgs {
   std::string rpe_delta = "1s";
   double time_offset_s = 0.0;
   double max_gap_s = 1.0;
+  std::vector<double> ref_lever_m, ref_boresight_deg;  // the reference's body in the estimate's
 };
 
 double parse_number(const std::string& option, std::string_view text) {
@@ -135,6 +136,8 @@ nlohmann::json metrics_json(const gt::MetricsResult& r, const EvaluateArgs& a) {
                    {"rpe_delta", o.rpe_delta},
                    {"rpe_unit", o.rpe_unit == gt::DeltaUnit::Seconds ? "s" : "m"},
                    {"min_track_speed_mps", o.min_track_speed_mps},
+                   {"ref_lever_m", a.ref_lever_m.empty() ? std::vector<double>{0, 0, 0} : a.ref_lever_m},
+                   {"ref_boresight_deg", a.ref_boresight_deg.empty() ? std::vector<double>{0, 0, 0} : a.ref_boresight_deg},
                    {"association", "reference interpolated at estimate times: linear position, SLERP attitude"}};
   j["warnings"] = r.warnings;
   return j;
@@ -147,6 +150,14 @@ int evaluate(const EvaluateArgs& a) {
   o.max_gap_s = a.max_gap_s;
   if (!a.window.empty()) parse_window(a.window, o);
   parse_rpe_delta(a.rpe_delta, o);
+  if (!a.ref_lever_m.empty()) o.T_est_ref_body.translation() = Eigen::Vector3d(a.ref_lever_m.data());
+  if (!a.ref_boresight_deg.empty()) {  // roll, pitch, yaw: R = Rz(yaw) Ry(pitch) Rx(roll), body axes
+    const double d = M_PI / 180.0;
+    o.T_est_ref_body.linear() = (Eigen::AngleAxisd(a.ref_boresight_deg[2] * d, Eigen::Vector3d::UnitZ()) *
+                                 Eigen::AngleAxisd(a.ref_boresight_deg[1] * d, Eigen::Vector3d::UnitY()) *
+                                 Eigen::AngleAxisd(a.ref_boresight_deg[0] * d, Eigen::Vector3d::UnitX()))
+                                    .toRotationMatrix();
+  }
   o.validate();
   const gt::PoseTrajectory est = read(a.est, a.est_format, a.est_times, a.kitti_rate_hz);
   const gt::PoseTrajectory ref = read(a.ref, a.ref_format, a.ref_times, a.kitti_rate_hz);
@@ -176,6 +187,12 @@ void add_trajectory_evaluate_command(CLI::App& trajectory_subcommand, Command& r
   cmd->add_option("--align", a->align, "none | se3 | sim3 | origin (Umeyama 1991 for se3 / sim3)")->capture_default_str();
   cmd->add_option("--rpe-delta", a->rpe_delta, "RPE over a delta: 10m (reference path) | 1s | none")->capture_default_str();
   cmd->add_option("--time-offset", a->time_offset_s, "Added to estimate times [s] before association")->capture_default_str();
+  cmd->add_option("--ref-lever", a->ref_lever_m,
+                  "x,y,z [m]: the reference's body origin in the estimate's body frame, from a calibration")
+      ->expected(3)->delimiter(',');
+  cmd->add_option("--ref-boresight", a->ref_boresight_deg,
+                  "roll,pitch,yaw [deg]: the reference's body axes in the estimate's (z-y-x), from a calibration")
+      ->expected(3)->delimiter(',');
   cmd->add_option("--max-gap", a->max_gap_s, "Longest reference step interpolated across [s]")->capture_default_str();
   cmd->callback([&run, a]() { run = [a]() { return evaluate(*a); }; });
 }

@@ -127,6 +127,11 @@ void EvaluateOptions::validate() const {
   if (!(window_end_s >= window_start_s)) bad("window_end_s", window_end_s, "a time >= window_start_s");
   if (rpe && !(rpe_delta > 0 && std::isfinite(rpe_delta))) bad("rpe_delta", rpe_delta, "a finite delta > 0");
   if (!(min_track_speed_mps > 0)) bad("min_track_speed_mps", min_track_speed_mps, "a speed > 0 m/s");
+  const Eigen::Matrix3d R = T_est_ref_body.linear();
+  if (!T_est_ref_body.matrix().allFinite() || (R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-9 ||
+      R.determinant() < 0)
+    throw std::invalid_argument("EvaluateOptions.T_est_ref_body: expected a finite rigid transform (orthonormal "
+                                "rotation, determinant +1)");
 }
 
 MetricsResult evaluate(const PoseTrajectory& estimate, const PoseTrajectory& reference, const EvaluateOptions& o) {
@@ -148,8 +153,16 @@ MetricsResult evaluate(const PoseTrajectory& estimate, const PoseTrajectory& ref
   // 1. One Cartesian frame.
   const WorldFrame frame = common_frame(estimate, reference, r.warnings);
   r.frame = world_frame_string(frame);
-  const PoseTrajectory est = in_frame(estimate, frame, reference.world);
+  PoseTrajectory est = in_frame(estimate, frame, reference.world);
   const PoseTrajectory ref = in_frame(reference, frame, estimate.world);
+  if (!o.T_est_ref_body.isApprox(Eigen::Isometry3d::Identity(), 0.0)) {
+    if (!est.has_attitude && o.T_est_ref_body.translation().norm() > 0.0)
+      throw std::invalid_argument("estimate '" + estimate.name + "' has no attitude: a lever arm to the reference's "
+                                  "body (EvaluateOptions.T_est_ref_body) cannot be applied");
+    for (Eigen::Isometry3d& T : est.T_world_body) T = T * o.T_est_ref_body;
+    if (!est.has_attitude)  // positions only: the rotation placeholders stay identities
+      for (Eigen::Isometry3d& T : est.T_world_body) T.linear().setIdentity();
+  }
   const bool attitude = est.has_attitude && ref.has_attitude;
 
   // 2. Association: the estimate's epochs inside the window, looked up in the reference.

@@ -74,6 +74,11 @@ struct EvaluateOptions {
   /// Along/cross-track split only where the reference moves at least this fast [m/s] (> 0):
   /// the direction of travel of a standing vehicle is noise.
   double min_track_speed_mps = 0.5;
+  /// The reference's body frame in the estimate's body frame, from a calibration (e.g. a camera
+  /// in the IMU frame): the estimate's poses are compared as T_world_est * T_est_ref. Identity
+  /// by default. Never fitted here: fitting it to the reference would hide the attitude errors
+  /// being measured. A translation needs an estimate with attitude.
+  Eigen::Isometry3d T_est_ref_body = Eigen::Isometry3d::Identity();
 
   /// Throws std::invalid_argument naming the bad field.
   void validate() const;

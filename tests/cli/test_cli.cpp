@@ -513,6 +513,15 @@ TEST_F(Cli, TrajectoryFromTheComma2k19ConfigThenEvaluate) {
   EXPECT_LE(j["ate_h_rms_m"].get<double>(), 0.5);
   EXPECT_LE(j["max_h_error_m"].get<double>(), 1.0);
   EXPECT_LE(j["heading_rms_deg"].get<double>(), 1.3);
+  // With a camera-to-IMU boresight the attitude is compared body to body; the settings say which.
+  const CliRun b = run("trajectory evaluate --est " + path("traj.csv") + " --ref " + data_path(kComma + "reference_pose.csv") +
+                       " --ref-format comma2k19 --ref-boresight 0,0,1 --ref-lever 0,0,0 --out " + path("metrics_b.json"));
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  std::ifstream bin(path("metrics_b.json"));
+  const nlohmann::json jb = nlohmann::json::parse(bin);
+  EXPECT_EQ(jb["settings"]["ref_boresight_deg"], nlohmann::json({0.0, 0.0, 1.0}));
+  EXPECT_NE(jb["heading_rms_deg"].get<double>(), j["heading_rms_deg"].get<double>());
+  EXPECT_EQ(jb["ate_h_rms_m"].get<double>(), j["ate_h_rms_m"].get<double>());  // no lever: same positions
 }
 
 // Variance-component estimation from the YAML (here by --set): a CSV of per-window factors and a

@@ -279,6 +279,32 @@ TEST(Evaluate, AnUnstatedFrameIsTakenToBeTheOthers) {
   }
 }
 
+// A reference of another body (a camera 1 deg left of the IMU's x axis, 0.4 m ahead, 0.3 m up):
+// compared as they are, the camera's yaw shows as heading error and the lever arm as position
+// error; with the calibration given (T_est_ref_body) both vanish.
+TEST(Evaluate, ReferenceOfAnotherBodyWithItsCalibration) {
+  const gt::PoseTrajectory imu = circle_drive();
+  Eigen::Isometry3d T_imu_cam = Eigen::Isometry3d::Identity();
+  T_imu_cam.linear() = Eigen::AngleAxisd(1.0 * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T_imu_cam.translation() = Eigen::Vector3d(0.4, 0.0, 0.3);
+  gt::PoseTrajectory cam = imu;
+  for (auto& T : cam.T_world_body) T = T * T_imu_cam;
+  const gt::MetricsResult plain = gt::evaluate(imu, cam);
+  EXPECT_NEAR(plain.heading_rms_deg, 1.0, 1e-3);  // about the body z, tilted by the gentle roll and pitch
+  EXPECT_NEAR(plain.ate_3d_rms_m, 0.5, 1e-6);
+  gt::EvaluateOptions o;
+  o.T_est_ref_body = T_imu_cam;
+  const gt::MetricsResult calibrated = gt::evaluate(imu, cam, o);
+  EXPECT_LT(calibrated.heading_rms_deg, 1e-9);
+  EXPECT_LT(calibrated.ate_3d_rms_m, 1e-9);
+  // A lever arm cannot move a positions-only estimate; a non-rigid "calibration" is refused.
+  gt::PoseTrajectory fixes = imu;
+  fixes.has_attitude = false;
+  EXPECT_THROW(gt::evaluate(fixes, cam, o), std::invalid_argument);
+  o.T_est_ref_body.linear() *= 1.1;
+  EXPECT_THROW(gt::evaluate(imu, cam, o), std::invalid_argument);
+}
+
 TEST(Evaluate, BadOptionsAndNoOverlapAreClearErrors) {
   const gt::PoseTrajectory ref = circle_drive();
   gt::PoseTrajectory far = ref;
