@@ -83,6 +83,11 @@ class ForwardFilter {
       return s.gyro.allFinite() && s.accel.allFinite();
     });
     if (imu.size() < 2) throw std::invalid_argument("ins: fewer than 2 IMU samples with increasing time");
+    // One epoch per covariance step and at most one per update event: reserved, so the ~8 KB
+    // epochs (P and Phi) are never copied by reallocation (11 % of an hour's run otherwise).
+    const double span_s = imu.back().t_s - imu.front().t_s;
+    sol_.epochs.reserve(static_cast<std::size_t>(span_s / opt_.max_covariance_step_s) + gnss_.size() + vel_.size() +
+                        odo_.size() + 2);
     std::size_t i = align(imu);
     const double nominal_dt = (imu.back().t_s - imu.front().t_s) / static_cast<double>(imu.size() - 1);
     ImuSample raw_cur = imu[i];
