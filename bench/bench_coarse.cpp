@@ -150,6 +150,18 @@ CoarseFeatures describe(const io::PointCloud& cloud, const Eigen::Vector3d& view
   return f;
 }
 
+/// georeg's FPFH of `f`'s keypoints and normals in a library's convention (fpfh.hpp), for
+/// comparing descriptors definition for definition; `max_neighbors` as that library is run.
+std::vector<reg::FpfhDescriptor> georeg_fpfh_as(const CoarseFeatures& f, const reg::CoarseOptions& o,
+                                                reg::FpfhConvention convention, int max_neighbors) {
+  const reg::KdTree tree(f.points);
+  reg::FpfhOptions fo;
+  fo.radius = o.feature_radius;
+  fo.max_neighbors = max_neighbors;
+  fo.convention = convention;
+  return reg::compute_fpfh(tree, f.normals, fo);
+}
+
 struct GeoregEstimate {
   CoarseEstimate est;
   reg::CoarseResult result;
@@ -249,7 +261,7 @@ void run_pair(const PairSpec& p, int runs, int pcl_starts) {
     rows.back().solver = solver;
   }
   std::vector<std::vector<std::pair<std::string, double>>> stages(2);  // georeg stage times per run
-  std::vector<double> pcl_fpfh_diff, o3d_fpfh_diff, prep_runs_ms, fpfh_runs_ms;
+  std::vector<double> pcl_fpfh_diff, o3d_fpfh_diff, prep_runs_ms, fpfh_runs_ms, pcl_same_diff, o3d_same_diff;
   std::vector<std::size_t> keypoints, correspondences;
 
   std::mt19937 rng(p.seed);
@@ -268,6 +280,12 @@ void run_pair(const PairSpec& p, int runs, int pcl_starts) {
     const PeerFpfh o3d_s = open3d_fpfh(fs, bp), o3d_t = open3d_fpfh(ft, bp);
     pcl_fpfh_diff.push_back(descriptor_difference(fs.descriptors, pcl_s.descriptors));
     o3d_fpfh_diff.push_back(descriptor_difference(fs.descriptors, o3d_s.descriptors));
+    // The same definitions: Open3D's hybrid search caps at max_neighbors; PCL searches the radius
+    // only (1024 holds every neighbourhood of these voxel grids at 5 voxels).
+    o3d_same_diff.push_back(descriptor_difference(
+        georeg_fpfh_as(fs, co, reg::FpfhConvention::Open3D, co.feature_max_neighbors), o3d_s.descriptors));
+    pcl_same_diff.push_back(
+        descriptor_difference(georeg_fpfh_as(fs, co, reg::FpfhConvention::Pcl, 1024), pcl_s.descriptors));
 
     const unsigned seed = p.seed + static_cast<unsigned>(k);
     std::vector<CoarseEstimate> est(rows.size());
@@ -349,6 +367,9 @@ void run_pair(const PairSpec& p, int runs, int pcl_starts) {
   std::printf("\nFPFH over the same keypoints and normals, median of per-start medians of |d - d_georeg| / "
               "|d_georeg| (blocks scaled to sum 1): PCL %.2e, Open3D %.2e\n",
               median(pcl_fpfh_diff), median(o3d_fpfh_diff));
+  std::printf("the same with georeg in each library's convention (FpfhConvention::Pcl, radius only / ::Open3D): "
+              "PCL %.2e, Open3D %.2e\n",
+              median(pcl_same_diff), median(o3d_same_diff));
 }
 
 struct Args {

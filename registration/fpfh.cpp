@@ -180,12 +180,16 @@ std::vector<FpfhDescriptor> compute_fpfh(const KdTree& tree, const std::vector<E
 
       // SPFH (Rusu 2009 sec. IV step 1): the point against each of its neighbours with a normal.
       std::array<std::int32_t, kFpfhDim> h{};
-      int pairs = 0;
+      int pairs = 0, undefined = 0;
       if (normals[i].squaredNorm() > 0.0) {
         std::size_t m = 0;
         for (std::size_t j = 0; j < found; ++j) {
           const std::uint32_t q = idx[j];
-          if (q == i || normals[q].squaredNorm() == 0.0) continue;
+          if (q == i) continue;
+          if (normals[q].squaredNorm() == 0.0) {
+            ++undefined;
+            continue;
+          }
           const Eigen::Vector3d d = points[q] - points[i];
           batch.dx[m] = static_cast<float>(d.x()), batch.dy[m] = static_cast<float>(d.y());
           batch.dz[m] = static_cast<float>(d.z());
@@ -196,14 +200,23 @@ std::vector<FpfhDescriptor> compute_fpfh(const KdTree& tree, const std::vector<E
         pair_feature_bins(static_cast<float>(normals[i].x()), static_cast<float>(normals[i].y()),
                           static_cast<float>(normals[i].z()), m, batch);
         for (std::size_t j = 0; j < m; ++j) {
-          if (batch.theta[j] < 0) continue;
+          if (batch.theta[j] < 0) {
+            ++undefined;
+            continue;
+          }
           ++h[batch.theta[j]];
           ++h[kFpfhBins + batch.alpha[j]];
           ++h[2 * kFpfhBins + batch.phi[j]];
           ++pairs;
         }
       }
-      const float scale = pairs > 0 ? 100.0f / pairs : 0.0f;
+      int count = pairs;  // Paper: per defined pair
+      if (options.convention != FpfhConvention::Paper && pairs > 0) {
+        count = pairs + undefined;  // the libraries: per neighbour
+        if (options.convention == FpfhConvention::Open3D)
+          for (int blk = 0; blk < 3; ++blk) h[blk * kFpfhBins + kFpfhBins / 2] += undefined;  // zero features
+      }
+      const float scale = count > 0 ? 100.0f / count : 0.0f;
       for (int b = 0; b < kFpfhDim; ++b) spfh[i][b] = static_cast<float>(h[b]) * scale;
     }
   }
@@ -211,6 +224,7 @@ std::vector<FpfhDescriptor> compute_fpfh(const KdTree& tree, const std::vector<E
   // FPFH (eq. 3): own SPFH plus the distance-weighted mean of the neighbours' SPFH, each block of
   // the weighted part renormalised to 100 so the two terms have the same scale.
   std::vector<FpfhDescriptor> fpfh(n);
+  const bool own = options.convention != FpfhConvention::Pcl;
 #pragma omp parallel for schedule(static) num_threads(options.threads)
   for (long il = 0; il < ln; ++il) {
     const std::size_t i = static_cast<std::size_t>(il);
@@ -222,7 +236,7 @@ std::vector<FpfhDescriptor> compute_fpfh(const KdTree& tree, const std::vector<E
     const float* dist = nbr_dist.data() + i * k;
     for (std::uint32_t j = 0; j < nbr_count[i]; ++j) {
       if (idx[j] == i || dist[j] <= 0.0f) continue;
-      const double w = 1.0 / dist[j];
+      const double w = options.convention == FpfhConvention::Paper ? 1.0 / dist[j] : 1.0 / (double(dist[j]) * dist[j]);
       const FpfhDescriptor& s = spfh[idx[j]];
       for (int b = 0; b < kFpfhDim; ++b) acc[b] += w * s[b];
     }
@@ -232,7 +246,7 @@ std::vector<FpfhDescriptor> compute_fpfh(const KdTree& tree, const std::vector<E
       const double scale = sum > 0.0 ? 100.0 / sum : 0.0;
       for (int b = 0; b < kFpfhBins; ++b) {
         const int m = blk * kFpfhBins + b;
-        out[m] = static_cast<float>(spfh[i][m] + acc[m] * scale);
+        out[m] = static_cast<float>((own ? spfh[i][m] : 0.0) + acc[m] * scale);
       }
     }
   }

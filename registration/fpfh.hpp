@@ -47,9 +47,20 @@ struct NormalOptions {
   std::string validate() const;  ///< empty if valid, else the bad field and why
 };
 
+/// Which FPFH: the paper's, or one of the two libraries' readings of it (all share the pair
+/// features and bins; both libraries weight by squared distance, see their fpfh sources):
+///   Paper:  SPFH over the defined pairs, each block to 100; neighbours weighted 1/distance;
+///           FPFH = SPFH + the weighted neighbours' SPFH renormalised to 100 per block (eq. 3);
+///   Open3D: SPFH counts every neighbour (100 / (n - 1) each; an undefined pair adds its zero
+///           features, i.e. bin 5 of each angle); weights 1/distance^2; own SPFH added;
+///   Pcl:    SPFH 100 / (n - 1) per defined pair (undefined pairs add nothing); weights
+///           1/distance^2; the point's own SPFH is not added.
+enum class FpfhConvention { Paper, Open3D, Pcl };
+
 struct FpfhOptions {
   double radius = 2.5;        ///< feature radius [m] (> 0); about 5 voxel edges is the usual choice
   int max_neighbors = 100;    ///< at most this many nearest within the radius (>= 2)
+  FpfhConvention convention = FpfhConvention::Paper;
   int threads = 1;
   std::string validate() const;
 };

@@ -171,69 +171,86 @@ TEST(Fpfh, InvariantUnderRigidMotion) {
 }
 
 // The float, vectorised kernel against Rusu 2009 eq. 3 evaluated directly in double with
-// std::atan2, over the same neighbourhoods (k nearest within the radius) and the same tie rule.
+// std::atan2, over the same neighbourhoods (k nearest within the radius) and the same tie rule,
+// in each convention (the paper's, Open3D's and PCL's readings; fpfh.hpp).
 TEST(Fpfh, AgreesWithTheDefinitionInDoublePrecision) {
   const std::vector<Eigen::Vector3d> pts = downsampled(hdl32().target, 0.5);
   const KdTree tree(pts);
   const auto normals = estimate_normals(tree, {});
-  const FpfhOptions fo;
-  const auto fpfh = compute_fpfh(tree, normals, fo);
-  const auto neighbours = [&](std::size_t i) {
-    std::vector<std::uint32_t> idx(fo.max_neighbors);
-    std::vector<double> d2(fo.max_neighbors);
-    idx.resize(tree.knn(pts[i], idx.size(), idx.data(), d2.data(), fo.radius * fo.radius));
+  const auto neighbours = [&](std::size_t i, std::size_t k, double radius) {
+    std::vector<std::uint32_t> idx(k);
+    std::vector<double> d2(k);
+    idx.resize(tree.knn(pts[i], idx.size(), idx.data(), d2.data(), radius * radius));
     return idx;
   };
   const auto bin = [](double v, double lo, double hi) {
     return std::clamp(static_cast<int>(std::floor(kFpfhBins * (v - lo) / (hi - lo))), 0, kFpfhBins - 1);
   };
-  const auto spfh = [&](std::size_t i) {
-    std::array<double, kFpfhDim> h{};
-    int pairs = 0;
-    for (const std::uint32_t q : neighbours(i)) {
-      if (q == i || normals[q].squaredNorm() == 0.0) continue;
-      Eigen::Vector3d d = (pts[q] - pts[i]).normalized(), u = normals[i], t = normals[q];
-      double phi = u.dot(d);
-      if (std::abs(t.dot(d)) - std::abs(u.dot(d)) > 1e-6) std::swap(u, t), d = -d, phi = u.dot(d);  // fpfh.cpp's tie rule
-      const Eigen::Vector3d v = d.cross(u).normalized(), w = u.cross(v);
-      ++h[bin(std::atan2(w.dot(t), u.dot(t)), -M_PI, M_PI)];
-      ++h[kFpfhBins + bin(v.dot(t), -1.0, 1.0)];
-      ++h[2 * kFpfhBins + bin(phi, -1.0, 1.0)];
-      ++pairs;
-    }
-    for (double& x : h) x *= pairs > 0 ? 100.0 / pairs : 0.0;
-    return h;
-  };
-  std::vector<double> rel;
-  for (std::size_t i = 0; i < pts.size(); i += 13) {
-    if (normals[i].squaredNorm() == 0.0 || is_empty_descriptor(fpfh[i])) continue;
-    const auto own = spfh(i);
-    std::array<double, kFpfhDim> acc{};
-    for (const std::uint32_t q : neighbours(i)) {
-      if (q == i || normals[q].squaredNorm() == 0.0) continue;
-      const auto s = spfh(q);
-      for (int b = 0; b < kFpfhDim; ++b) acc[b] += s[b] / (pts[q] - pts[i]).norm();
-    }
-    double num = 0.0, den = 0.0;
-    for (int blk = 0; blk < 3; ++blk) {
-      double sum = 0.0;
-      for (int b = 0; b < kFpfhBins; ++b) sum += acc[blk * kFpfhBins + b];
-      for (int b = 0; b < kFpfhBins; ++b) {
-        const int m = blk * kFpfhBins + b;
-        const double ref = own[m] + (sum > 0.0 ? 100.0 * acc[m] / sum : 0.0);
-        num += (fpfh[i][m] - ref) * (fpfh[i][m] - ref);
-        den += ref * ref;
+  for (const FpfhConvention convention : {FpfhConvention::Paper, FpfhConvention::Open3D, FpfhConvention::Pcl}) {
+    FpfhOptions fo;
+    fo.convention = convention;
+    const auto fpfh = compute_fpfh(tree, normals, fo);
+    const auto spfh = [&](std::size_t i) {
+      std::array<double, kFpfhDim> h{};
+      int defined = 0, undefined = 0;
+      for (const std::uint32_t q : neighbours(i, fo.max_neighbors, fo.radius)) {
+        if (q == i) continue;
+        Eigen::Vector3d d = (pts[q] - pts[i]).normalized(), u = normals[i], t = normals[q];
+        double phi = u.dot(d);
+        if (std::abs(t.dot(d)) - std::abs(u.dot(d)) > 1e-6) std::swap(u, t), d = -d, phi = u.dot(d);  // fpfh.cpp's tie rule
+        const Eigen::Vector3d v = d.cross(u);
+        if (t.squaredNorm() == 0.0 || v.norm() <= 1e-6) {  // no normal, or the line along the normal
+          ++undefined;
+          continue;
+        }
+        const Eigen::Vector3d vn = v.normalized(), w = u.cross(vn);
+        ++h[bin(std::atan2(w.dot(t), u.dot(t)), -M_PI, M_PI)];
+        ++h[kFpfhBins + bin(vn.dot(t), -1.0, 1.0)];
+        ++h[2 * kFpfhBins + bin(phi, -1.0, 1.0)];
+        ++defined;
       }
+      int count = defined;
+      if (convention != FpfhConvention::Paper && defined > 0) {
+        count += undefined;
+        if (convention == FpfhConvention::Open3D)
+          for (int blk = 0; blk < 3; ++blk) h[blk * kFpfhBins + 5] += undefined;  // zero features: bin 5
+      }
+      for (double& x : h) x *= count > 0 ? 100.0 / count : 0.0;
+      return h;
+    };
+    std::vector<double> rel;
+    for (std::size_t i = 0; i < pts.size(); i += 13) {
+      if (normals[i].squaredNorm() == 0.0 || is_empty_descriptor(fpfh[i])) continue;
+      const auto own = spfh(i);
+      std::array<double, kFpfhDim> acc{};
+      for (const std::uint32_t q : neighbours(i, fo.max_neighbors, fo.radius)) {
+        if (q == i || normals[q].squaredNorm() == 0.0) continue;
+        const auto sq = spfh(q);
+        const double dist = (pts[q] - pts[i]).norm();
+        const double w = convention == FpfhConvention::Paper ? 1.0 / dist : 1.0 / (dist * dist);
+        for (int b = 0; b < kFpfhDim; ++b) acc[b] += w * sq[b];
+      }
+      double num = 0.0, den = 0.0;
+      for (int blk = 0; blk < 3; ++blk) {
+        double sum = 0.0;
+        for (int b = 0; b < kFpfhBins; ++b) sum += acc[blk * kFpfhBins + b];
+        for (int b = 0; b < kFpfhBins; ++b) {
+          const int m = blk * kFpfhBins + b;
+          const double ref = (convention == FpfhConvention::Pcl ? 0.0 : own[m]) + (sum > 0.0 ? 100.0 * acc[m] / sum : 0.0);
+          num += (fpfh[i][m] - ref) * (fpfh[i][m] - ref);
+          den += ref * ref;
+        }
+      }
+      rel.push_back(std::sqrt(num / den));
     }
-    rel.push_back(std::sqrt(num / den));
+    ASSERT_GT(rel.size(), 150u);
+    // Float rounding only (measured 3e-8 median, 6e-8 at the 95th percentile) except where a pair
+    // sits within 1e-7 of a bin edge (2 of 158k pairs here, both at the theta = +-pi seam): its bin
+    // changes, which moves its point's and its neighbours' descriptors by up to ~1e-2 relative.
+    std::sort(rel.begin(), rel.end());
+    EXPECT_LT(rel[rel.size() * 95 / 100], 1e-6) << static_cast<int>(convention);
+    EXPECT_LT(rel[rel.size() * 99 / 100], 2e-2) << static_cast<int>(convention);
   }
-  ASSERT_GT(rel.size(), 150u);
-  // Float rounding only (measured 3e-8 median, 6e-8 at the 95th percentile) except where a pair
-  // sits within 1e-7 of a bin edge (2 of 158k pairs here, both at the theta = +-pi seam): its bin
-  // changes, which moves its point's and its neighbours' descriptors by up to ~1e-2 relative.
-  std::sort(rel.begin(), rel.end());
-  EXPECT_LT(rel[rel.size() * 95 / 100], 1e-6);
-  EXPECT_LT(rel[rel.size() * 99 / 100], 2e-2);
 }
 
 TEST(Fpfh, SameForAnyThreadCount) {
