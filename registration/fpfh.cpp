@@ -98,12 +98,12 @@ struct NeighbourBatch {
   explicit NeighbourBatch(std::size_t k) : dx(k), dy(k), dz(k), nx(k), ny(k), nz(k), theta(k), alpha(k), phi(k) {}
 };
 
-/// The three angle features of Rusu 2009 sec. III, binned, for the point (origin, normal n) and
-/// each of the m neighbours of `b`; theta bin -1 where a pair is undefined (coincident points, or
-/// the connecting line parallel to the chosen normal). One branch-free loop, vectorised.
 /// |c2| - |c1| below this is a tie (float rounding of unit-vector dot products is ~2e-7).
 constexpr float kTie = 1e-6f;
 
+/// The three angle features of Rusu 2009 sec. III, binned, for the point (origin, normal n) and
+/// each of the m neighbours of `b`; theta bin -1 where a pair is undefined (coincident points, or
+/// the connecting line parallel to the chosen normal). One branch-free loop, vectorised.
 GEOREG_MULTIVERSION
 void pair_feature_bins(float n0x, float n0y, float n0z, std::size_t m, NeighbourBatch& b) {
   const float* __restrict dx = b.dx.data();
