@@ -76,7 +76,7 @@ class VarianceComponentEstimator {
   double factor(ObservationGroup group) const { return factor_[static_cast<std::size_t>(group)]; }
 
   /// Adds one update at time t: `groups` names each observation's group (size of the test's
-  /// observations). Windows that end before t are closed first. R is the covariance used.
+  /// observations). Windows that end before t are closed first.
   void add(double t_s, const std::vector<ObservationGroup>& groups, const UpdateTest& test);
   /// Closes the open window (at the end of the run).
   void finish(double t_s);

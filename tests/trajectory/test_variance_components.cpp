@@ -18,8 +18,8 @@ using namespace georeg::trajectory;
 
 namespace {
 
-/// A random walk x observed directly with noise sigma_true while the filter is told sigma_stated:
-/// one update per second, pooled over all windows.
+/// One group's windows pooled: sums of weighted residuals and redundancy over the windows that
+/// were estimated.
 VarianceComponentWindow pooled(const std::vector<VarianceComponentWindow>& windows, ObservationGroup g) {
   VarianceComponentWindow p;
   p.group = g;
@@ -34,6 +34,8 @@ VarianceComponentWindow pooled(const std::vector<VarianceComponentWindow>& windo
   return p;
 }
 
+/// A random walk x observed directly with noise sigma_true while the filter is told sigma_stated,
+/// one update per second for 4000 s in 200 s windows; global-test rejections after 1000 s counted.
 std::vector<VarianceComponentWindow> random_walk_run(double sigma_true, double sigma_stated, bool adapt,
                                                      std::size_t& rejected_late, std::size_t& late) {
   std::mt19937 rng(17);
