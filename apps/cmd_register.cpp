@@ -202,9 +202,7 @@ int run_register(RegisterArgs& a) {
   if (with_coarse || with_targets) j["coarse"] = coarse_j;
   std::unique_ptr<io::PointCloud> aligned;
   if (!a.aligned.empty()) {
-    aligned = std::make_unique<io::PointCloud>(source);
-    for (auto& p : aligned->points) p = result.T_target_source * p;
-    for (auto& n : aligned->normals) n = result.T_target_source.linear() * n;
+    aligned = std::make_unique<io::PointCloud>(source.transformed(result.T_target_source));
     io::write_point_cloud(a.aligned, *aligned);
   }
   try {

@@ -21,6 +21,7 @@
 // Interleaving: for each start all solvers run back to back, so a slow spell of this shared VM
 // hits all of them alike; the medians are over the N starts.
 
+#include "bench/median.hpp"
 #include "bench/peer_coarse.hpp"
 #include "io/matrix_text.hpp"
 #include "io/point_cloud_io.hpp"
@@ -55,13 +56,6 @@ namespace reg = georeg::registration;
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 // --- pairs ----------------------------------------------------------------------------------

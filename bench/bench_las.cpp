@@ -30,6 +30,7 @@
 #define GEOREG_BENCH_HAVE_PCL 0
 #endif
 #if GEOREG_BENCH_HAVE_PCL
+#include "bench/median.hpp"
 #include "bench/peer_pcd.hpp"
 #endif
 
@@ -62,12 +63,7 @@ using georeg::io::LasPoint;
 
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using georeg::bench::median;
 
 struct Args {
   std::uint64_t points = 100'000'000;

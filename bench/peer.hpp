@@ -4,6 +4,7 @@
 // stay in their own .cpp (peer_pcl.cpp, peer_open3d.cpp): PCL alone costs ~1 min per translation
 // unit here, and the two libraries' headers need not meet.
 
+#include "bench/median.hpp"
 #include "io/point_cloud.hpp"
 
 #include <Eigen/Core>
@@ -52,12 +53,6 @@ struct RunOutcome {
   std::vector<std::pair<std::string, double>> stages_ms;
 };
 
-inline double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 /// The one timing helper: one untimed warm-up (page faults, allocator and OpenMP pools), then
 /// `runs` timed calls of `run` (a callable returning R). Returns the wall times [ms] and the

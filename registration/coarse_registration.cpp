@@ -154,10 +154,7 @@ CoarseToFineResult coarse_to_fine(const io::PointCloud& source, const io::PointC
     return r;
   }
   const Eigen::Isometry3d& T0 = r.coarse.T_target_source;
-  io::PointCloud moved = source;
-  for (auto& p : moved.points) p = T0 * p;
-  for (auto& n : moved.normals) n = T0.linear() * n;
-  r.fine = register_clouds(moved, target, Eigen::Isometry3d::Identity(), fine);
+  r.fine = register_clouds(source.transformed(T0), target, Eigen::Isometry3d::Identity(), fine);
   r.fine.T_target_source = r.fine.T_target_source * T0;
   // The fine stage perturbed the moved source, L_f exp(d) L0 with L = S^-1 T S the transforms in
   // the local frame at `origin` (S the shift by it); RegistrationResult documents a right

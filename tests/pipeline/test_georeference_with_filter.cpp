@@ -30,6 +30,7 @@
 #include "trajectory/ins_smoother.hpp"
 #include "trajectory/navigation_solution.hpp"
 #include "trajectory/simulate.hpp"
+#include "registration/test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -135,11 +136,7 @@ void sigmas_at(const PoseTrajectory& traj, double t, Eigen::Vector3d& s_pos, Eig
   s_att = (1 - w) * traj.sigma_attitude_rad[i0] + w * traj.sigma_attitude_rad[i1];
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
+using georeg::test::median;  // the upper median
 
 }  // namespace
 

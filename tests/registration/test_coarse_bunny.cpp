@@ -36,10 +36,7 @@ using namespace georeg::registration;
 
 namespace {
 
-bool long_tests() {
-  const char* v = std::getenv("GEOREG_LONG_TESTS");
-  return v && std::string(v) == "1";
-}
+using test::long_tests;
 
 struct Scan {
   std::string name;
@@ -143,9 +140,7 @@ TEST(StanfordBunny, EveryOverlappingPairFromRandomStarts) {
     const Eigen::Isometry3d T_ref = tgt.T_world_scan.inverse() * src.T_world_scan;
     for (int k = 0; k < starts; ++k, ++runs) {
       const Eigen::Isometry3d P = random_rigid_so3(rng, 0.5);
-      io::PointCloud moved;
-      moved.points.reserve(src.cloud.size());
-      for (const Eigen::Vector3d& p : src.cloud.points) moved.points.push_back(P * p);
+      const io::PointCloud moved = src.cloud.transformed(P);
       CoarseOptions co = base;
       co.source_viewpoint = P * kScannerInScan;
       co.target_viewpoint = kScannerInScan;

@@ -30,10 +30,7 @@ using namespace georeg::registration;
 
 namespace {
 
-bool long_tests() {
-  const char* v = std::getenv("GEOREG_LONG_TESTS");
-  return v && std::string(v) == "1";
-}
+using test::long_tests;
 
 
 using Pair = test::ScanPair;

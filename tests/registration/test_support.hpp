@@ -5,10 +5,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace georeg::test {
+
+/// GEOREG_LONG_TESTS=1 runs the issues' full real-data counts instead of the quick defaults.
+inline bool long_tests() {
+  const char* v = std::getenv("GEOREG_LONG_TESTS");
+  return v && std::string(v) == "1";
+}
 
 /// The upper median v[n/2] of the sorted values (0 for none): for timings and success figures.
 inline double median(std::vector<double> v) {
