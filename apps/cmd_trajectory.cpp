@@ -139,24 +139,15 @@ int run_trajectory(const TrajectoryArgs& a) {
   if (!s.variance_components.empty()) {
     const std::string vce_log = std::filesystem::path(a.out).replace_extension(".variance.csv").string();
     tj::write_variance_components_csv(vce_log, s.variance_components);
-    // Pooled over the run: sum of v (R^-1 v) over sum of redundancy, per group.
-    struct Pooled {
-      double weighted = 0.0, redundancy = 0.0, rho_sum = 0.0;
-      std::size_t windows = 0, rejected = 0, coloured = 0;
-    };
-    std::map<std::string, Pooled> pooled;
-    for (const auto& w : s.variance_components) {
-      if (w.variance_factor_sd == 0.0) continue;  // window with too little redundancy
-      Pooled& p = pooled[tj::to_string(w.group)];
-      p.weighted += w.weighted_sum, p.redundancy += w.redundancy, p.rho_sum += w.lag1_autocorrelation;
-      ++p.windows, p.rejected += !w.passed, p.coloured += !w.white;
-    }
-    for (const auto& [group, p] : pooled) {
-      const double f = p.weighted / p.redundancy;
+    for (std::size_t g = 0; g < tj::kNumObservationGroups; ++g) {
+      const tj::PooledVarianceComponent p =
+          tj::pool_variance_components(s.variance_components, static_cast<tj::ObservationGroup>(g));
+      if (p.windows == 0) continue;
       std::printf("  variance factor %-14s %.3f +- %.3f (sigma x %.2f), rejected in %zu of %zu windows; "
                   "innovation lag-1 correlation %.2f%s\n",
-                  group.c_str(), f, f * std::sqrt(2.0 / p.redundancy), std::sqrt(f), p.rejected, p.windows,
-                  p.rho_sum / p.windows, p.coloured ? " (not white: the factor is the white part only)" : "");
+                  tj::to_string(p.group), p.variance_factor, p.variance_factor_sd, std::sqrt(p.variance_factor),
+                  p.rejected, p.windows, p.mean_lag1_autocorrelation,
+                  p.not_white ? " (not white: the factor is the white part only)" : "");
     }
     std::printf("  wrote %s, %s and %s\n", a.out.c_str(), log.c_str(), vce_log.c_str());
     return 0;

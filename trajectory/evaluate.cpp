@@ -155,13 +155,11 @@ MetricsResult evaluate(const PoseTrajectory& estimate, const PoseTrajectory& ref
   r.frame = world_frame_string(frame);
   PoseTrajectory est = in_frame(estimate, frame, reference.world);
   const PoseTrajectory ref = in_frame(reference, frame, estimate.world);
-  if (!o.T_est_ref_body.isApprox(Eigen::Isometry3d::Identity(), 0.0)) {
-    if (!est.has_attitude && o.T_est_ref_body.translation().norm() > 0.0)
-      throw std::invalid_argument("estimate '" + estimate.name + "' has no attitude: a lever arm to the reference's "
-                                  "body (EvaluateOptions.T_est_ref_body) cannot be applied");
+  if (est.has_attitude) {
     for (Eigen::Isometry3d& T : est.T_world_body) T = T * o.T_est_ref_body;
-    if (!est.has_attitude)  // positions only: the rotation placeholders stay identities
-      for (Eigen::Isometry3d& T : est.T_world_body) T.linear().setIdentity();
+  } else if (!o.T_est_ref_body.translation().isZero(0.0)) {  // a rotation alone leaves positions as they are
+    throw std::invalid_argument("estimate '" + estimate.name + "' has no attitude: a lever arm to the reference's "
+                                "body (EvaluateOptions.T_est_ref_body) cannot be applied");
   }
   const bool attitude = est.has_attitude && ref.has_attitude;
 

@@ -116,6 +116,27 @@ void VarianceComponentEstimator::close(double t_end_s) {
   t_start_s_ = t_end_s;
 }
 
+PooledVarianceComponent pool_variance_components(const std::vector<VarianceComponentWindow>& windows,
+                                                 ObservationGroup group) {
+  PooledVarianceComponent p;
+  p.group = group;
+  for (const VarianceComponentWindow& w : windows) {
+    if (w.group != group || w.variance_factor_sd == 0.0) continue;  // not estimated: too little redundancy
+    ++p.windows;
+    p.rejected += !w.passed;
+    p.not_white += !w.white;
+    p.observations += w.observations;
+    p.redundancy += w.redundancy;
+    p.weighted_sum += w.weighted_sum;
+    p.mean_lag1_autocorrelation += w.lag1_autocorrelation;
+  }
+  if (p.windows == 0) return p;
+  p.variance_factor = p.weighted_sum / p.redundancy;
+  p.variance_factor_sd = p.variance_factor * std::sqrt(2.0 / p.redundancy);
+  p.mean_lag1_autocorrelation /= static_cast<double>(p.windows);
+  return p;
+}
+
 void write_variance_components_csv(const std::string& path, const std::vector<VarianceComponentWindow>& windows) {
   std::string text =
       "t_start_s,t_end_s,group,observations,redundancy,weighted_sum,variance_factor,variance_factor_sd,chi2_lower,"

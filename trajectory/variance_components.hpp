@@ -101,6 +101,19 @@ class VarianceComponentEstimator {
   std::vector<VarianceComponentWindow> windows_;
 };
 
+/// One group's windows over a run, pooled: the sums over the windows that were estimated (enough
+/// redundancy), sigma0^2 of the whole run with its standard deviation, and how many windows the
+/// factor test rejected and the whiteness test found coloured.
+struct PooledVarianceComponent {
+  ObservationGroup group = ObservationGroup::GnssPosition;
+  std::size_t windows = 0, rejected = 0, not_white = 0, observations = 0;
+  double redundancy = 0.0, weighted_sum = 0.0;
+  double variance_factor = 0.0, variance_factor_sd = 0.0;  ///< 0 when no window was estimated
+  double mean_lag1_autocorrelation = 0.0;
+};
+PooledVarianceComponent pool_variance_components(const std::vector<VarianceComponentWindow>& windows,
+                                                 ObservationGroup group);
+
 /// Writes every window as CSV (one row per group and window) through an atomic file.
 void write_variance_components_csv(const std::string& path, const std::vector<VarianceComponentWindow>& windows);
 

@@ -18,22 +18,6 @@ using namespace georeg::trajectory;
 
 namespace {
 
-/// One group's windows pooled: sums of weighted residuals and redundancy over the windows that
-/// were estimated.
-VarianceComponentWindow pooled(const std::vector<VarianceComponentWindow>& windows, ObservationGroup g) {
-  VarianceComponentWindow p;
-  p.group = g;
-  for (const auto& w : windows) {
-    if (w.group != g || w.variance_factor_sd == 0.0) continue;
-    p.redundancy += w.redundancy;
-    p.weighted_sum += w.weighted_sum;
-    p.observations += w.observations;
-  }
-  p.variance_factor = p.weighted_sum / p.redundancy;
-  p.variance_factor_sd = p.variance_factor * std::sqrt(2.0 / p.redundancy);
-  return p;
-}
-
 /// A random walk x observed directly with noise sigma_true while the filter is told sigma_stated,
 /// one update per second for 4000 s in 200 s windows; global-test rejections after 1000 s counted.
 std::vector<VarianceComponentWindow> random_walk_run(double sigma_true, double sigma_stated, bool adapt,
@@ -81,7 +65,7 @@ TEST(VarianceComponents, RandomWalkFindsTheTrueNoiseFactor) {
     std::size_t rejected, late;
     const auto windows = random_walk_run(ratio, 1.0, false, rejected, late);
     ASSERT_EQ(windows.size(), 20u);
-    const VarianceComponentWindow p = pooled(windows, ObservationGroup::GnssPosition);
+    const PooledVarianceComponent p = pool_variance_components(windows, ObservationGroup::GnssPosition);
     const auto adapted = random_walk_run(ratio, 1.0, true, rejected, late);
     const double converged = adapted.back().factor_in_use * adapted.back().variance_factor;
     std::printf("sigma ratio %.1f: one pass %.3f +- %.3f, adapted %.3f (true %.2f)\n", ratio, p.variance_factor,
@@ -146,7 +130,7 @@ TEST(VarianceComponents, SimulatedDriveWithUnderstatedGnssNoise) {
   o.variance_components.enabled = true;
   o.variance_components.window_s = 60.0;
   struct Run {
-    VarianceComponentWindow gnss, odometer;
+    PooledVarianceComponent gnss, odometer;
     double final_factor = 1.0;
     std::size_t late = 0, rejected = 0;  // GNSS updates in the last 5 minutes
   };
@@ -156,8 +140,8 @@ TEST(VarianceComponents, SimulatedDriveWithUnderstatedGnssNoise) {
     o.variance_components.adapt = adapt;
     const InsSolution s = run_ins_filter(in, o, TangentFrame(d.options.path.origin));
     Run r;
-    r.gnss = pooled(s.variance_components, ObservationGroup::GnssPosition);
-    r.odometer = pooled(s.variance_components, ObservationGroup::OdometerSpeed);
+    r.gnss = pool_variance_components(s.variance_components, ObservationGroup::GnssPosition);
+    r.odometer = pool_variance_components(s.variance_components, ObservationGroup::OdometerSpeed);
     for (const auto& w : s.variance_components)
       if (w.group == ObservationGroup::GnssPosition) r.final_factor = w.factor_in_use * w.variance_factor;
     for (const auto& u : s.updates)
