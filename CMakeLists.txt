@@ -30,6 +30,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 # Headers are included from the repository root: "registration/gicp.hpp".
+add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(trajectory)
 add_subdirectory(registration)

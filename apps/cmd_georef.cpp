@@ -11,8 +11,8 @@
 #include "io/file_buffer.hpp"
 #include "pipeline/georeference.hpp"
 #include "pipeline/scanner_calibration.hpp"
-#include "trajectory/navigation_solution.hpp"
-#include "trajectory/pose_trajectory_io.hpp"
+#include "trajectory/poses/navigation_solution.hpp"
+#include "trajectory/poses/pose_trajectory_io.hpp"
 
 #include <unistd.h>
 

@@ -1,6 +1,6 @@
 // `georeg odometry --scans DIR --out traj.tum [--method gicp] [--deskew on|off] [--prior traj.csv]`:
-// LiDAR odometry over the scans of DIR in file-name order (registration/lidar_odometry.hpp),
-// optionally fused with a GNSS/INS trajectory as pose priors (registration/odometry_fusion.hpp),
+// LiDAR odometry over the scans of DIR in file-name order (registration/odometry/lidar_odometry.hpp),
+// optionally fused with a GNSS/INS trajectory as pose priors (registration/odometry/odometry_fusion.hpp),
 // written as TUM (T_world_sensor per scan at the scan's time).
 //
 // Scan times: --times FILE (one time [s] per line, KITTI's times.txt) or t_k = start + k / rate.
@@ -11,10 +11,10 @@
 
 #include "io/error.hpp"
 #include "io/point_cloud_io.hpp"
-#include "registration/lidar_odometry.hpp"
-#include "registration/odometry_fusion.hpp"
-#include "trajectory/interpolation.hpp"
-#include "trajectory/pose_trajectory_io.hpp"
+#include "registration/odometry/lidar_odometry.hpp"
+#include "registration/odometry/odometry_fusion.hpp"
+#include "trajectory/time/interpolation.hpp"
+#include "trajectory/poses/pose_trajectory_io.hpp"
 
 #include <algorithm>
 #include <cmath>

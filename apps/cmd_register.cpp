@@ -5,10 +5,10 @@
 #include "io/point_cloud_io.hpp"
 #include "io/target_csv.hpp"
 #include "pipeline/registration_report.hpp"
-#include "registration/coarse_registration.hpp"
-#include "registration/registration.hpp"
-#include "registration/target_alignment.hpp"
-#include "registration/target_matching.hpp"
+#include "registration/coarse/coarse_registration.hpp"
+#include "registration/fine/registration.hpp"
+#include "registration/targets/target_alignment.hpp"
+#include "registration/targets/target_matching.hpp"
 
 #include <chrono>
 #include <cstdio>

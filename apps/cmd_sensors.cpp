@@ -7,7 +7,7 @@
 #include "io/sensor_csv.hpp"
 #include "pipeline/sensor_calibration.hpp"
 #include "pipeline/sensor_streams.hpp"
-#include "trajectory/time_checks.hpp"
+#include "trajectory/time/time_checks.hpp"
 
 #include <algorithm>
 #include <cctype>

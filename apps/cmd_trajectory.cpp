@@ -6,9 +6,9 @@
 #include "apps/commands.hpp"
 #include "pipeline/planar_run.hpp"
 #include "pipeline/trajectory_config.hpp"
-#include "trajectory/ins_output.hpp"
-#include "trajectory/ins_smoother.hpp"
-#include "trajectory/pose_trajectory_io.hpp"
+#include "trajectory/ins/ins_output.hpp"
+#include "trajectory/ins/ins_smoother.hpp"
+#include "trajectory/poses/pose_trajectory_io.hpp"
 
 #include <array>
 #include <cmath>

@@ -1,13 +1,13 @@
 // `georeg trajectory evaluate`: ATE / RPE of an estimated trajectory against a reference
-// (trajectory/evaluate.hpp), written as metrics.json with the settings used, plus a short summary.
+// (trajectory/poses/evaluate.hpp), written as metrics.json with the settings used, plus a short summary.
 
 #include "apps/commands.hpp"
 
 #include "io/error.hpp"
 #include "io/text_parse.hpp"
 #include "pipeline/registration_report.hpp"
-#include "trajectory/evaluate.hpp"
-#include "trajectory/pose_trajectory_io.hpp"
+#include "trajectory/poses/evaluate.hpp"
+#include "trajectory/poses/pose_trajectory_io.hpp"
 
 #include <nlohmann/json.hpp>
 

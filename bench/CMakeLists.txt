@@ -5,7 +5,7 @@
 # which fails here on a missing MPI::MPI_C target; none of the classes used here needs VTK.
 # georeg_bench_trajectory needs no peer library, so it is configured before the PCL check.
 add_executable(georeg_bench_trajectory EXCLUDE_FROM_ALL bench_trajectory.cpp)
-target_link_libraries(georeg_bench_trajectory PRIVATE georeg::trajectory)
+target_link_libraries(georeg_bench_trajectory PRIVATE georeg::simulation georeg::trajectory)
 include(${CMAKE_CURRENT_SOURCE_DIR}/las.cmake)  # georeg_bench_las
 
 set(CMAKE_DISABLE_FIND_PACKAGE_VTK ON)

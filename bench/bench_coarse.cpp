@@ -25,10 +25,10 @@
 #include "bench/peer_coarse.hpp"
 #include "io/matrix_text.hpp"
 #include "io/point_cloud_io.hpp"
-#include "registration/coarse_registration.hpp"
-#include "registration/random_pose.hpp"
-#include "registration/kdtree.hpp"
-#include "registration/preprocess.hpp"
+#include "registration/coarse/coarse_registration.hpp"
+#include "pipeline/simulation/random_pose.hpp"
+#include "registration/search/kdtree.hpp"
+#include "registration/preprocess/preprocess.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -24,7 +24,7 @@
 #include "io/pcd.hpp"
 #include "io/point_cloud.hpp"
 #include "pipeline/georeference.hpp"
-#include "trajectory/pose_trajectory.hpp"
+#include "trajectory/poses/pose_trajectory.hpp"
 
 #ifndef GEOREG_BENCH_HAVE_PCL
 #define GEOREG_BENCH_HAVE_PCL 0

@@ -12,9 +12,9 @@
 #include "io/atomic_file.hpp"
 #include "io/matrix_text.hpp"
 #include "io/point_cloud_io.hpp"
-#include "registration/kdtree.hpp"
-#include "registration/preprocess.hpp"
-#include "registration/registration.hpp"
+#include "registration/search/kdtree.hpp"
+#include "registration/preprocess/preprocess.hpp"
+#include "registration/fine/registration.hpp"
 
 #include <CLI/CLI.hpp>
 #include <Eigen/Geometry>

@@ -1,18 +1,19 @@
 // georeg_bench_trajectory: the 3-D INS filter and its smoother on one hour of simulated data
-// (200 Hz consumer-grade IMU, 10 Hz odometer, 1 Hz GNSS; trajectory/simulate.hpp), on one core.
+// (200 Hz consumer-grade IMU, 10 Hz odometer, 1 Hz GNSS; pipeline/simulation/simulate.hpp), on one core.
 // Issue 6 asks <= 5 s for the filter and <= 10 s with the smoother. There is no open peer with
 // the same inputs to run beside it here (KF-GINS is GNSS/INS only and not packaged in Debian), so
 // the figures are absolute, with the sample rate they correspond to.
 
-#include "trajectory/ins_filter.hpp"
-#include "trajectory/ins_simulation.hpp"
-#include "trajectory/ins_smoother.hpp"
-#include "trajectory/simulate.hpp"
+#include "trajectory/ins/ins_filter.hpp"
+#include "pipeline/simulation/ins_simulation.hpp"
+#include "trajectory/ins/ins_smoother.hpp"
+#include "pipeline/simulation/simulate.hpp"
 
 #include <chrono>
 #include <cstdio>
 
 using namespace georeg::trajectory;
+using namespace georeg::simulation;
 
 int main() {
   SimulationOptions sim;

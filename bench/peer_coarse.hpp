@@ -3,7 +3,7 @@
 // from, the settings derived from one keypoint voxel, and the per-peer entry points. PCL and
 // Open3D headers stay in peer_pcl_coarse.cpp and peer_open3d_coarse.cpp (see peer.hpp for why).
 
-#include "registration/fpfh.hpp"
+#include "registration/coarse/fpfh.hpp"
 
 #include <Eigen/Geometry>
 

@@ -1,4 +1,4 @@
-# Simulated drive, gnss.csv (trajectory::write_simulated_drive, trajectory/simulate.hpp).
+# Simulated drive, gnss.csv (trajectory::write_simulated_drive, pipeline/simulation/simulate.hpp).
 # Antenna positions: WGS 84 geodetic (ellipsoidal height) and the same fix in the tangent frame t
 # (ENU at the drive's origin, truth_constants.yaml). sigma_* are the simulated white-noise sigmas.
 time: {column: t_s, unit: s, scale: relative}   # same clock as imu.csv

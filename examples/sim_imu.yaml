@@ -1,4 +1,4 @@
-# Simulated drive, imu.csv (trajectory::write_simulated_drive, trajectory/simulate.hpp).
+# Simulated drive, imu.csv (trajectory::write_simulated_drive, pipeline/simulation/simulate.hpp).
 # Body frame is georeg's own: x forward, y left, z up (FLU), so no frame change is needed.
 # Rates (not increments) at each sample time: gyro = omega_ib^b (incl. Earth rotation),
 # accel = specific force f^b (at rest accel_z ~ +9.81).

@@ -1,4 +1,4 @@
-# Simulated drive, odometer.csv (trajectory::write_simulated_drive, trajectory/simulate.hpp).
+# Simulated drive, odometer.csv (trajectory::write_simulated_drive, pipeline/simulation/simulate.hpp).
 # Forward speed of the odometer's lever-arm point, measured = (1 + scale_error) true + noise;
 # the true scale error and lever arm are in truth_constants.yaml beside it.
 time: {column: t_s, unit: s, scale: relative}   # same clock as imu.csv

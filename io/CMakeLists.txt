@@ -1,9 +1,10 @@
+# File formats: point clouds, sensor logs, matrices, targets, YAML; nothing that estimates.
 add_library(georeg_io
   point_cloud.cpp
-  distributions.cpp
   atomic_file.cpp
   point_cloud_io.cpp
   matrix_text.cpp
+  npy.cpp
   binary_field.cpp
   cloud_fields.cpp
   coordinate_precision.cpp
@@ -30,4 +31,4 @@ add_library(georeg_io
 add_library(georeg::io ALIAS georeg_io)
 target_include_directories(georeg_io PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(yaml-cpp REQUIRED)
-target_link_libraries(georeg_io PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+target_link_libraries(georeg_io PUBLIC georeg::core Eigen3::Eigen PRIVATE yaml-cpp)

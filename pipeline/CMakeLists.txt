@@ -1,21 +1,24 @@
+# The jobs users run, each one entry point that the CLI, the demo and the tests call: georeferencing,
+# trajectory runs, sensor calibration, registration with its report, the demo.
+add_subdirectory(simulation)
+
 add_library(georeg_pipeline
-  scene.cpp
-  scene_primitives.cpp
-  simulate_scanner.cpp
-  simulate_scene.cpp
-  simulate_targets.cpp
-  registration_report.cpp
+  boresight_calibration.cpp
   demo.cpp
-  sensor_calibration.cpp
+  georeference.cpp
   planar_run.cpp
+  registration_report.cpp
+  scanner_calibration.cpp
+  sensor_calibration.cpp
   sensor_streams.cpp
   trajectory_config.cpp
-  georeference.cpp scanner_calibration.cpp
-  boresight_calibration.cpp
 )
 add_library(georeg::pipeline ALIAS georeg_pipeline)
 target_include_directories(georeg_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(georeg_pipeline PUBLIC georeg::io georeg::registration georeg::trajectory nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
+target_link_libraries(georeg_pipeline
+  PUBLIC georeg::simulation georeg::targets georeg::registration georeg::trajectory georeg::io georeg::core
+         nlohmann_json::nlohmann_json
+  PRIVATE yaml-cpp)
 find_package(Ceres REQUIRED)
 target_link_libraries(georeg_pipeline PRIVATE Ceres::ceres)  # boresight_calibration.cpp only
 # The demo runs the shipped example configuration (examples/comma2k19.yaml) from the source tree.

@@ -4,8 +4,8 @@
 #include "pipeline/boresight_calibration.hpp"
 
 #include "pipeline/georeference.hpp"
-#include "registration/covariance.hpp"
-#include "registration/kdtree.hpp"
+#include "registration/preprocess/covariance.hpp"
+#include "registration/search/kdtree.hpp"
 
 #include <ceres/ceres.h>
 

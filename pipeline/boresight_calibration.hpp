@@ -48,7 +48,7 @@
 
 #include "io/point_cloud.hpp"
 #include "pipeline/scanner_calibration.hpp"
-#include "trajectory/pose_trajectory.hpp"
+#include "trajectory/poses/pose_trajectory.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -6,13 +6,13 @@
 #include "io/point_cloud_io.hpp"
 #include "pipeline/registration_report.hpp"
 #include "pipeline/trajectory_config.hpp"
-#include "registration/coarse_registration.hpp"
-#include "registration/random_pose.hpp"
-#include "registration/registration.hpp"
-#include "trajectory/evaluate.hpp"
-#include "trajectory/ins_output.hpp"
-#include "trajectory/ins_smoother.hpp"
-#include "trajectory/pose_trajectory_io.hpp"
+#include "registration/coarse/coarse_registration.hpp"
+#include "pipeline/simulation/random_pose.hpp"
+#include "registration/fine/registration.hpp"
+#include "trajectory/poses/evaluate.hpp"
+#include "trajectory/ins/ins_output.hpp"
+#include "trajectory/ins/ins_smoother.hpp"
+#include "trajectory/poses/pose_trajectory_io.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -64,7 +64,7 @@ static void coarse_section(const io::PointCloud& source, const io::PointCloud& t
   int ok = 0;
   std::vector<double> ms;
   for (int k = 0; k < options.coarse_starts; ++k) {
-    const Eigen::Isometry3d P = reg::random_vehicle_pose(rng, 10.0, 10.0);
+    const Eigen::Isometry3d P = simulation::random_vehicle_pose(rng, 10.0, 10.0);
     const io::PointCloud moved = source.transformed(P);
     const auto t0 = std::chrono::steady_clock::now();
     const reg::CoarseToFineResult r = reg::coarse_to_fine(moved, target, co, fo);

@@ -2,10 +2,10 @@
 
 #include "io/error.hpp"
 #include "io/las.hpp"
-#include "registration/voxel_hash.hpp"
-#include "trajectory/geodesy.hpp"
-#include "trajectory/interpolation.hpp"
-#include "trajectory/navigation_solution.hpp"
+#include "registration/search/voxel_hash.hpp"
+#include "trajectory/geodesy/geodesy.hpp"
+#include "trajectory/time/interpolation.hpp"
+#include "trajectory/poses/navigation_solution.hpp"
 
 #include <algorithm>
 #include <array>

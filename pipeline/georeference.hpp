@@ -9,7 +9,7 @@
 // (swept from start_azimuth_rad in the spin direction, [0, 2 pi)) at
 //     t = start_s + (end_s - start_s) * phi / (2 pi).
 // T_world_body(t) interpolates the trajectory: linear position, SLERP attitude (slerp_shortest,
-// trajectory/interpolation.hpp) between the poses bracketing t.
+// trajectory/time/interpolation.hpp) between the poses bracketing t.
 //
 // Pose cache, why: SLERP per point (atan2, sin, a bracket search) would cost more than the
 // transform. Per frame, the span of its point times is covered by nodes holding the full 3x4
@@ -41,7 +41,7 @@
 // than max_gap_s, are dropped and counted.
 
 #include "io/point_cloud.hpp"
-#include "trajectory/pose_trajectory.hpp"
+#include "trajectory/poses/pose_trajectory.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -1,6 +1,6 @@
 #include "pipeline/planar_run.hpp"
 
-#include "trajectory/update_test_log.hpp"
+#include "trajectory/estimation/update_test_log.hpp"
 
 #include <algorithm>
 #include <cmath>

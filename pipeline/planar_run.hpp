@@ -1,6 +1,6 @@
 #pragma once
 // `georeg trajectory --model planar-straight|planar-circle|planar-kinematic`: the lecture's planar
-// models (trajectory/planar_models.hpp) on the streams of a trajectory configuration: GNSS
+// models (trajectory/planar/planar_models.hpp) on the streams of a trajectory configuration: GNSS
 // positions (east, north of the tangent frame, shifted by the configured or calibrated latency),
 // odometer speed and the gyro's body-up rate, the last two corrected by the sensor calibration
 // when the configuration ran one (`gnss.latency_s: auto`). A planar model knows no roll, pitch or
@@ -8,8 +8,8 @@
 // height, interpolated, without a sigma.
 
 #include "pipeline/trajectory_config.hpp"
-#include "trajectory/navigation_solution.hpp"
-#include "trajectory/planar_filter.hpp"
+#include "trajectory/poses/navigation_solution.hpp"
+#include "trajectory/planar/planar_filter.hpp"
 
 #include <string>
 
@@ -26,7 +26,7 @@ trajectory::PlanarModelKind planar_model_from_cli(const std::string& name);
 /// Runs the planar filter (and the RTS smoother if `smooth`) on `config`'s streams.
 PlanarRun run_planar(const TrajectoryConfig& config, trajectory::PlanarModelKind kind, bool smooth);
 
-/// The per-update test log of a planar run (trajectory/update_test_log.hpp).
+/// The per-update test log of a planar run (trajectory/estimation/update_test_log.hpp).
 void write_planar_test_log(const std::string& path, const PlanarRun& run);
 
 }  // namespace georeg::pipeline

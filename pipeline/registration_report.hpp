@@ -7,10 +7,10 @@
 // With a coarse stage (`--coarse fpfh` or `--coarse targets`) the file also holds "coarse" (coarse_json), next to the
 // fine result; when the coarse stage failed, only "coarse" and "error" are written.
 
-#include "registration/coarse_registration.hpp"
-#include "registration/registration.hpp"
-#include "registration/target_alignment.hpp"
-#include "registration/target_matching.hpp"
+#include "registration/coarse/coarse_registration.hpp"
+#include "registration/fine/registration.hpp"
+#include "registration/targets/target_alignment.hpp"
+#include "registration/targets/target_matching.hpp"
 
 #include <nlohmann/json.hpp>
 

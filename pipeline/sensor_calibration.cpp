@@ -1,10 +1,10 @@
 #include "pipeline/sensor_calibration.hpp"
 
 #include "io/atomic_file.hpp"
-#include "trajectory/baseline_calibration.hpp"
-#include "trajectory/geodesy.hpp"
-#include "trajectory/latency.hpp"
-#include "trajectory/npy.hpp"
+#include "trajectory/calibration/baseline_calibration.hpp"
+#include "trajectory/geodesy/geodesy.hpp"
+#include "trajectory/time/latency.hpp"
+#include "io/npy.hpp"
 
 #include <cmath>
 #include <cstdio>

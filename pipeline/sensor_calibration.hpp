@@ -10,7 +10,7 @@
 // ~0.17 s vs ~0.08 s); a georeferencing filter applies the position latency to positions.
 // Time scale: whatever the three streams share (comma2k19: the logger's boot clock).
 
-#include "trajectory/time_series.hpp"
+#include "trajectory/time/time_series.hpp"
 
 #include <string>
 #include <vector>

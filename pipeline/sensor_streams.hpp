@@ -4,8 +4,8 @@
 // (and speed, course when mapped), and the IMU as body-frame samples.
 
 #include "pipeline/sensor_calibration.hpp"
-#include "trajectory/strapdown.hpp"
-#include "trajectory/time_series.hpp"
+#include "trajectory/ins/strapdown.hpp"
+#include "trajectory/time/time_series.hpp"
 
 #include <string>
 #include <vector>

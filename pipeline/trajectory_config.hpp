@@ -38,9 +38,9 @@
 // so `--set gnss.sigma_m=[2,2,4]` works).
 
 #include "pipeline/sensor_calibration.hpp"
-#include "trajectory/earth_model.hpp"
-#include "trajectory/ins_filter.hpp"
-#include "trajectory/time_series.hpp"
+#include "trajectory/geodesy/earth_model.hpp"
+#include "trajectory/ins/ins_filter.hpp"
+#include "trajectory/time/time_series.hpp"
 
 #include <optional>
 #include <string>

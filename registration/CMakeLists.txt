@@ -1,36 +1,41 @@
+# Scan registration, one folder per concern, in layers (each may use those above it in this list):
+#   search/      neighbour structures: KD-tree, voxel maps, NDT cells
+#   preprocess/  downsampling, per-point covariances and normals
+#   factors/     correspondences and the ICP / plane / GICP / NDT cost terms, robust kernels
+#   fine/        the registration loop, its optimiser, result and quality measures
+#   coarse/      FPFH features, matching, RANSAC / max-clique / GNC-TLS solvers, coarse-to-fine
+#   global/      the SE(3) pose graph
+#   odometry/    LiDAR odometry, local map, de-skewing, fusion with a prior trajectory
+# targets/ (spheres, checkerboards, target adjustment and matching) is a library of its own,
+# georeg::targets, the only one that needs OpenCV and Ceres.
 add_library(georeg_registration
-  coarse_registration.cpp
-  covariance.cpp
-  feature_matching.cpp
-  fpfh.cpp
-  gnc_tls.cpp
-  kdtree.cpp
-  max_clique.cpp
-  ndt_map.cpp
-  preprocess.cpp
-  ransac.cpp
-  registration.cpp
-  registration_result.cpp
-  rigid_fit.cpp
-  robust_global.cpp
-  stability.cpp
-  sphere_target.cpp checkerboard_target.cpp  # survey target detection (issue 4.3)
-  target_alignment.cpp
-  target_matching.cpp
-  voxel_map.cpp
-  adaptive_threshold.cpp deskew.cpp lidar_odometry.cpp local_map.cpp odometry_fusion.cpp pose_graph.cpp  # LiDAR odometry (issue 3.4)
+  search/kdtree.cpp
+  search/ndt_map.cpp
+  search/voxel_map.cpp
+  preprocess/covariance.cpp
+  preprocess/preprocess.cpp
+  fine/registration.cpp
+  fine/registration_result.cpp
+  fine/stability.cpp
+  coarse/coarse_registration.cpp
+  coarse/feature_matching.cpp
+  coarse/fpfh.cpp
+  coarse/gnc_tls.cpp
+  coarse/max_clique.cpp
+  coarse/ransac.cpp
+  coarse/rigid_fit.cpp
+  coarse/robust_global.cpp
+  global/pose_graph.cpp
+  odometry/adaptive_threshold.cpp
+  odometry/deskew.cpp
+  odometry/lidar_odometry.cpp
+  odometry/local_map.cpp
+  odometry/odometry_fusion.cpp
 )
 add_library(georeg::registration ALIAS georeg_registration)
 target_include_directories(georeg_registration PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(georeg_registration PUBLIC georeg::io Eigen3::Eigen PRIVATE nanoflann::nanoflann OpenMP::OpenMP_CXX)
-# Ceres for the target adjustment (target_alignment.cpp, its only user).
-find_package(Ceres REQUIRED)
-target_link_libraries(georeg_registration PRIVATE Ceres::ceres)
-# OpenCV (no CMake config shipped by the distro packages) for checkerboard_target.cpp only.
-find_path(GEOREG_OPENCV_INCLUDE opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
-find_library(GEOREG_OPENCV_CORE opencv_core REQUIRED)
-find_library(GEOREG_OPENCV_IMGPROC opencv_imgproc REQUIRED)
-target_include_directories(georeg_registration PRIVATE ${GEOREG_OPENCV_INCLUDE})
-target_link_libraries(georeg_registration PRIVATE ${GEOREG_OPENCV_CORE} ${GEOREG_OPENCV_IMGPROC})
+target_link_libraries(georeg_registration PUBLIC georeg::io georeg::core Eigen3::Eigen PRIVATE nanoflann::nanoflann OpenMP::OpenMP_CXX)
 # The FPFH pair-feature loop vectorises only if sqrt need not set errno (its inputs are >= 0).
-set_source_files_properties(fpfh.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+set_source_files_properties(coarse/fpfh.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+
+add_subdirectory(targets)

@@ -1,5 +1,5 @@
 // Boresight and lever-arm calibration (pipeline/boresight_calibration.hpp) on simulated passes
-// whose truth is exact: an HDL-32E on a car driving the street (pipeline/simulate_scene.hpp) twice,
+// whose truth is exact: an HDL-32E on a car driving the street (pipeline/simulation/simulate_scene.hpp) twice,
 // east in the north lane and west in the south lane, with an exact trajectory; the calibration used
 // to georeference is off by 0.3 deg in each of roll, pitch and yaw and by 5 cm in the lever arm.
 // Checked: the cost functor's Jacobian against central differences of plain georeferencing (at UTM
@@ -10,8 +10,8 @@
 
 #include "pipeline/boresight_calibration.hpp"
 #include "pipeline/georeference.hpp"
-#include "pipeline/simulate_scanner.hpp"
-#include "pipeline/simulate_scene.hpp"
+#include "pipeline/simulation/simulate_scanner.hpp"
+#include "pipeline/simulation/simulate_scene.hpp"
 
 #include <gtest/gtest.h>
 
@@ -24,6 +24,7 @@
 
 using namespace georeg;
 using namespace georeg::pipeline;
+using namespace georeg::simulation;
 
 namespace {
 
@@ -147,13 +148,13 @@ TEST(BoresightCalibration, JacobianMatchesNumericalDifferences) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const auto random_obs = [&] {
-    detail::CalibrationObservation o;
+    pipeline::detail::CalibrationObservation o;
     o.p_scanner = Eigen::Vector3d(20 * u(rng), 20 * u(rng), 5 * u(rng));
     o.R_world_body = Eigen::Quaterniond(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
     o.t_world_body = Eigen::Vector3d(500000.0, 5400000.0, 300.0) + Eigen::Vector3d(u(rng), u(rng), u(rng));
     return o;
   };
-  const auto plain = [](const detail::CalibrationObservation& i, const detail::CalibrationObservation& j,
+  const auto plain = [](const pipeline::detail::CalibrationObservation& i, const pipeline::detail::CalibrationObservation& j,
                         const Eigen::Vector3d& n, const CalibrationVector& theta) {
     const Eigen::Isometry3d T = from_vector(theta).T_body_scanner();
     // Differences of world points taken relative to t_i keep the numerical derivative clean.
@@ -163,12 +164,12 @@ TEST(BoresightCalibration, JacobianMatchesNumericalDifferences) {
   };
   double worst = 0.0;
   for (int trial = 0; trial < 20; ++trial) {
-    const detail::CalibrationObservation i = random_obs(), j = random_obs();
+    const pipeline::detail::CalibrationObservation i = random_obs(), j = random_obs();
     const Eigen::Vector3d n = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
     CalibrationVector theta;
     theta << 0.3 * u(rng), 0.3 * u(rng), kPi * u(rng), u(rng), u(rng), 2 * u(rng);
     Eigen::Matrix<double, 1, 6> J;
-    const double r = detail::pair_residual(i, j, n, theta, &J);
+    const double r = pipeline::detail::pair_residual(i, j, n, theta, &J);
     EXPECT_NEAR(r, plain(i, j, n, theta), 1e-9);
     for (int k = 0; k < 6; ++k) {
       const double h = 1e-6;

@@ -12,9 +12,9 @@
 #include "io/las.hpp"
 #include "pipeline/georeference.hpp"
 #include "pipeline/scanner_calibration.hpp"
-#include "pipeline/simulate_scanner.hpp"
-#include "pipeline/simulate_scene.hpp"
-#include "trajectory/interpolation.hpp"
+#include "pipeline/simulation/simulate_scanner.hpp"
+#include "pipeline/simulation/simulate_scene.hpp"
+#include "trajectory/time/interpolation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -30,6 +30,7 @@
 
 using namespace georeg;
 using namespace georeg::pipeline;
+using namespace georeg::simulation;
 namespace fs = std::filesystem;
 
 namespace {

@@ -1,10 +1,10 @@
 // Issue 3, must-hold "with the trajectory filter's output from simulated GNSS/IMU/odometer, point
 // errors stay within 3 sigma of the propagated trajectory sigmas".
 //
-// A straight drive east at 10 m/s (trajectory/simulate.hpp, exact truth) feeds the INS filter and
+// A straight drive east at 10 m/s (pipeline/simulation/simulate.hpp, exact truth) feeds the INS filter and
 // smoother (fed and tuned as tests/trajectory/test_ins_simulated.cpp does: filter noise = simulated
 // noise). The solution becomes a PoseTrajectory (to_navigation_solution -> to_pose_trajectory) with
-// position and attitude sigmas. A street (pipeline/simulate_scene.hpp) is laid along the drive's
+// position and attitude sigmas. A street (pipeline/simulation/simulate_scene.hpp) is laid along the drive's
 // path; HDL-32E sweeps are cast from the TRUE scanner pose (ReferencePath::state_at * T_body_scanner)
 // and georeferenced with the ESTIMATED trajectory. World frame: the simulator's tangent frame t at
 // the path origin, which is the filter's LocalEnu at TangentFrame(origin): the same frame.
@@ -22,14 +22,14 @@
 // the normalised RMS is reported and only bounded below (sigmas not inflated beyond use).
 
 #include "pipeline/georeference.hpp"
-#include "pipeline/simulate_scanner.hpp"
-#include "pipeline/simulate_scene.hpp"
-#include "trajectory/ins_filter.hpp"
-#include "trajectory/ins_output.hpp"
-#include "trajectory/ins_simulation.hpp"
-#include "trajectory/ins_smoother.hpp"
-#include "trajectory/navigation_solution.hpp"
-#include "trajectory/simulate.hpp"
+#include "pipeline/simulation/simulate_scanner.hpp"
+#include "pipeline/simulation/simulate_scene.hpp"
+#include "trajectory/ins/ins_filter.hpp"
+#include "trajectory/ins/ins_output.hpp"
+#include "pipeline/simulation/ins_simulation.hpp"
+#include "trajectory/ins/ins_smoother.hpp"
+#include "trajectory/poses/navigation_solution.hpp"
+#include "pipeline/simulation/simulate.hpp"
 #include "registration/test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -45,6 +45,7 @@
 using namespace georeg;
 using namespace georeg::trajectory;
 using namespace georeg::pipeline;
+using namespace georeg::simulation;
 
 namespace {
 

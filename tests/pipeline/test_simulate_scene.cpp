@@ -1,4 +1,4 @@
-// Scene and scanner simulator (pipeline/scene*.hpp, simulate_*.hpp): ray-primitive intersections
+// Scene and scanner simulator (pipeline/simulation/scene*.hpp, simulate_*.hpp): ray-primitive intersections
 // against closed forms; the grid agrees with brute force; noise-free scans lie on the surfaces to
 // 1e-9 m (1e-8 m at UTM coordinates); range noise has the stated sigma; a moving LiDAR's truth lies
 // on the surfaces while the sweep-start pose shows distortion of speed x time; sphere and
@@ -6,10 +6,10 @@
 // HDL-32E scan replace what they occlude, with the expected point count.
 
 #include "io/point_cloud_io.hpp"
-#include "pipeline/scene.hpp"
-#include "pipeline/simulate_scanner.hpp"
-#include "pipeline/simulate_scene.hpp"
-#include "pipeline/simulate_targets.hpp"
+#include "pipeline/simulation/scene.hpp"
+#include "pipeline/simulation/simulate_scanner.hpp"
+#include "pipeline/simulation/simulate_scene.hpp"
+#include "pipeline/simulation/simulate_targets.hpp"
 #include "test_data.hpp"
 
 #include <gtest/gtest.h>
@@ -22,7 +22,7 @@
 #include <sstream>
 #include <string>
 
-using namespace georeg::pipeline;
+using namespace georeg::simulation;
 
 namespace {
 

@@ -4,8 +4,8 @@
 // they use, and the detection nearest a true centre.
 
 #include "io/point_cloud.hpp"
-#include "pipeline/simulate_scanner.hpp"
-#include "pipeline/simulate_targets.hpp"
+#include "pipeline/simulation/simulate_scanner.hpp"
+#include "pipeline/simulation/simulate_targets.hpp"
 
 #include <Eigen/Core>
 
@@ -30,13 +30,13 @@ inline double clear_range(const io::PointCloud& cloud, const Eigen::Vector3d& di
 
 /// Targets into a real HDL-32E scan by a TLS pattern of 0.03 deg (~16 mm at 30 m), 2 mm range noise;
 /// the HDL-32E's sparser rings still hide what lies behind them within 0.7 deg.
-inline pipeline::TargetInsertionOptions tls_target_insertion(std::uint64_t seed) {
+inline simulation::TargetInsertionOptions tls_target_insertion(std::uint64_t seed) {
   constexpr double kDeg = 3.14159265358979323846 / 180.0;
-  pipeline::TlsOptions tls;
+  simulation::TlsOptions tls;
   tls.horizontal_step_rad = tls.vertical_step_rad = 0.03 * kDeg;
   tls.elevation_min_rad = -20.0 * kDeg;
   tls.elevation_max_rad = 25.0 * kDeg;
-  pipeline::TargetInsertionOptions o;
+  simulation::TargetInsertionOptions o;
   o.pattern = tls.pattern();
   o.range_noise_sigma_m = 0.002;
   o.occluder_footprint_rad = 0.7 * kDeg;

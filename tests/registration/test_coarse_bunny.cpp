@@ -12,9 +12,9 @@
 // GEOREG_LONG_TESTS=1 runs five starts per pair.
 
 #include "io/point_cloud_io.hpp"
-#include "registration/coarse_registration.hpp"
-#include "registration/random_pose.hpp"
-#include "registration/kdtree.hpp"
+#include "registration/coarse/coarse_registration.hpp"
+#include "pipeline/simulation/random_pose.hpp"
+#include "registration/search/kdtree.hpp"
 #include "test_data.hpp"
 #include "test_support.hpp"
 
@@ -33,6 +33,7 @@
 
 using namespace georeg;
 using namespace georeg::registration;
+using namespace georeg::simulation;
 
 namespace {
 

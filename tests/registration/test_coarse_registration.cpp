@@ -5,14 +5,14 @@
 
 #include "io/matrix_text.hpp"
 #include "io/point_cloud_io.hpp"
-#include "registration/coarse_registration.hpp"
-#include "registration/random_pose.hpp"
-#include "registration/gnc_tls.hpp"
-#include "registration/kdtree.hpp"
-#include "registration/max_clique.hpp"
-#include "registration/preprocess.hpp"
-#include "registration/registration.hpp"
-#include "registration/robust_global.hpp"
+#include "registration/coarse/coarse_registration.hpp"
+#include "pipeline/simulation/random_pose.hpp"
+#include "registration/coarse/gnc_tls.hpp"
+#include "registration/search/kdtree.hpp"
+#include "registration/coarse/max_clique.hpp"
+#include "registration/preprocess/preprocess.hpp"
+#include "registration/fine/registration.hpp"
+#include "registration/coarse/robust_global.hpp"
 #include "real_pairs.hpp"
 #include "test_data.hpp"
 #include "test_support.hpp"
@@ -27,6 +27,7 @@
 
 using namespace georeg;
 using namespace georeg::registration;
+using namespace georeg::simulation;
 
 namespace {
 

@@ -6,15 +6,15 @@
 //    registration, and the merged cloud's point-to-plane agreement between overlapping frames.
 
 #include "io/kitti_bin.hpp"
-#include "registration/adaptive_threshold.hpp"
-#include "registration/covariance.hpp"
-#include "registration/deskew.hpp"
-#include "registration/kdtree.hpp"
-#include "registration/lidar_odometry.hpp"
-#include "registration/local_map.hpp"
-#include "registration/odometry_fusion.hpp"
-#include "registration/pose_graph.hpp"
-#include "registration/se3_log.hpp"
+#include "registration/odometry/adaptive_threshold.hpp"
+#include "registration/preprocess/covariance.hpp"
+#include "registration/odometry/deskew.hpp"
+#include "registration/search/kdtree.hpp"
+#include "registration/odometry/lidar_odometry.hpp"
+#include "registration/odometry/local_map.hpp"
+#include "registration/odometry/odometry_fusion.hpp"
+#include "registration/global/pose_graph.hpp"
+#include "core/se3.hpp"
 #include "registration/test_support.hpp"
 #include "test_data.hpp"
 
@@ -31,9 +31,9 @@ using georeg::test::pose_error;
 
 namespace {
 
-reg::Vector6d random_twist(std::mt19937& rng, double rot, double trans) {
+georeg::Vector6d random_twist(std::mt19937& rng, double rot, double trans) {
   std::normal_distribution<double> n(0.0, 1.0);
-  reg::Vector6d xi;
+  georeg::Vector6d xi;
   xi << rot * n(rng), rot * n(rng), rot * n(rng), trans * n(rng), trans * n(rng), trans * n(rng);
   return xi;
 }
@@ -49,14 +49,14 @@ void record(const char* key, double value) {
 TEST(Se3Log, InvertsExpIncludingLargeAngles) {
   std::mt19937 rng(3);
   for (int k = 0; k < 200; ++k) {
-    const reg::Vector6d xi = random_twist(rng, k < 100 ? 0.01 : 1.0, 2.0);
+    const georeg::Vector6d xi = random_twist(rng, k < 100 ? 0.01 : 1.0, 2.0);
     if (xi.head<3>().norm() > 3.0) continue;
-    const reg::Vector6d back = reg::se3_log(reg::se3_exp(xi));
+    const georeg::Vector6d back = georeg::se3_log(georeg::se3_exp(xi));
     EXPECT_LT((back - xi).norm(), 1e-9) << xi.transpose();
   }
-  const Eigen::Isometry3d T = reg::se3_exp(random_twist(rng, 0.5, 3.0));
-  const reg::Vector6d d = random_twist(rng, 0.3, 1.0);
-  EXPECT_TRUE((T * reg::se3_exp(d) * T.inverse()).isApprox(reg::se3_exp(reg::se3_adjoint(T) * d), 1e-9));
+  const Eigen::Isometry3d T = georeg::se3_exp(random_twist(rng, 0.5, 3.0));
+  const georeg::Vector6d d = random_twist(rng, 0.3, 1.0);
+  EXPECT_TRUE((T * georeg::se3_exp(d) * T.inverse()).isApprox(georeg::se3_exp(georeg::se3_adjoint(T) * d), 1e-9));
 }
 
 TEST(AdaptiveThreshold, ThreeSigmaOfTheModelErrorOfMovingFrames) {
@@ -103,17 +103,17 @@ TEST(LocalMap, CapsPointsPerVoxelAndCropsAroundTheSensor) {
 // points; each point is taken at its own pose. De-skewing with the true sweep motion must put
 // every point where a sensor frozen at mid-sweep would have seen it.
 TEST(Deskew, RestoresTheMidSweepFrameOfASimulatedSweep) {
-  reg::Vector6d xi_sweep;
+  georeg::Vector6d xi_sweep;
   xi_sweep << 0.0, 0.0, 20.0 * M_PI / 180.0 * 0.1, 1.0, 0.0, 0.0;  // motion over one sweep
-  const Eigen::Isometry3d T_start_end = reg::se3_exp(xi_sweep);
+  const Eigen::Isometry3d T_start_end = georeg::se3_exp(xi_sweep);
   georeg::io::PointCloud scan, truth_mid;
   const int n = 3600;
-  const Eigen::Isometry3d T_start_mid = reg::se3_exp(0.5 * xi_sweep);
+  const Eigen::Isometry3d T_start_mid = georeg::se3_exp(0.5 * xi_sweep);
   for (int i = 0; i < n; ++i) {
     const double s = (i + 0.5) / n;
     const double azimuth = M_PI - 2.0 * M_PI * s;  // clockwise from behind
     const Eigen::Vector3d p_world(20.0 * std::cos(azimuth), 20.0 * std::sin(azimuth), 1.0);  // world = start frame
-    const Eigen::Isometry3d T_start_s = reg::se3_exp(s * xi_sweep);
+    const Eigen::Isometry3d T_start_s = georeg::se3_exp(s * xi_sweep);
     scan.points.push_back(T_start_s.inverse() * p_world);
     scan.time.push_back(100.0 + 0.1 * s);
     truth_mid.points.push_back(T_start_mid.inverse() * p_world);
@@ -149,40 +149,40 @@ TEST(Deskew, RestoresTheMidSweepFrameOfASimulatedSweep) {
 
 TEST(PoseGraph, JacobiansMatchNumericalDerivatives) {
   std::mt19937 rng(11);
-  const Eigen::Isometry3d Ti = reg::se3_exp(random_twist(rng, 0.5, 3.0));
-  const Eigen::Isometry3d Tj = reg::se3_exp(random_twist(rng, 0.5, 3.0));
-  const Eigen::Isometry3d Z = Ti.inverse() * Tj * reg::se3_exp(random_twist(rng, 0.05, 0.1));
-  reg::Vector6d e, ep, em;
-  reg::Matrix6d Ji, Jj, dummy_i, dummy_j;
+  const Eigen::Isometry3d Ti = georeg::se3_exp(random_twist(rng, 0.5, 3.0));
+  const Eigen::Isometry3d Tj = georeg::se3_exp(random_twist(rng, 0.5, 3.0));
+  const Eigen::Isometry3d Z = Ti.inverse() * Tj * georeg::se3_exp(random_twist(rng, 0.05, 0.1));
+  georeg::Vector6d e, ep, em;
+  georeg::Matrix6d Ji, Jj, dummy_i, dummy_j;
   reg::pose_graph_edge_residual(Ti, Tj, Z, e, Ji, Jj);
   const double h = 1e-6;
-  reg::Matrix6d Ni, Nj;
+  georeg::Matrix6d Ni, Nj;
   for (int c = 0; c < 6; ++c) {
-    reg::Vector6d d = reg::Vector6d::Zero();
+    georeg::Vector6d d = georeg::Vector6d::Zero();
     d(c) = h;
-    reg::pose_graph_edge_residual(Ti * reg::se3_exp(d), Tj, Z, ep, dummy_i, dummy_j);
-    reg::pose_graph_edge_residual(Ti * reg::se3_exp(-d), Tj, Z, em, dummy_i, dummy_j);
+    reg::pose_graph_edge_residual(Ti * georeg::se3_exp(d), Tj, Z, ep, dummy_i, dummy_j);
+    reg::pose_graph_edge_residual(Ti * georeg::se3_exp(-d), Tj, Z, em, dummy_i, dummy_j);
     Ni.col(c) = (ep - em) / (2 * h);
-    reg::pose_graph_edge_residual(Ti, Tj * reg::se3_exp(d), Z, ep, dummy_i, dummy_j);
-    reg::pose_graph_edge_residual(Ti, Tj * reg::se3_exp(-d), Z, em, dummy_i, dummy_j);
+    reg::pose_graph_edge_residual(Ti, Tj * georeg::se3_exp(d), Z, ep, dummy_i, dummy_j);
+    reg::pose_graph_edge_residual(Ti, Tj * georeg::se3_exp(-d), Z, em, dummy_i, dummy_j);
     Nj.col(c) = (ep - em) / (2 * h);
   }
   // The second-order Jr^-1 is exact to O(|e|^3); e is ~0.1 here.
   EXPECT_LT((Ni - Ji).cwiseAbs().maxCoeff(), 2e-3);
   EXPECT_LT((Nj - Jj).cwiseAbs().maxCoeff(), 2e-3);
-  reg::Matrix6d Jp, Np;
-  const Eigen::Isometry3d P = Ti * reg::se3_exp(random_twist(rng, 0.05, 0.1));
+  georeg::Matrix6d Jp, Np;
+  const Eigen::Isometry3d P = Ti * georeg::se3_exp(random_twist(rng, 0.05, 0.1));
   reg::pose_graph_prior_residual(Ti, P, e, Jp);
   for (int c = 0; c < 6; ++c) {
-    reg::Vector6d d = reg::Vector6d::Zero();
+    georeg::Vector6d d = georeg::Vector6d::Zero();
     d(c) = h;
-    reg::pose_graph_prior_residual(Ti * reg::se3_exp(d), P, ep, dummy_i);
-    reg::pose_graph_prior_residual(Ti * reg::se3_exp(-d), P, em, dummy_i);
+    reg::pose_graph_prior_residual(Ti * georeg::se3_exp(d), P, ep, dummy_i);
+    reg::pose_graph_prior_residual(Ti * georeg::se3_exp(-d), P, em, dummy_i);
     Np.col(c) = (ep - em) / (2 * h);
   }
   EXPECT_LT((Np - Jp).cwiseAbs().maxCoeff(), 2e-3);
   EXPECT_THROW(reg::optimise_pose_graph({}, {}, {}), std::invalid_argument);
-  EXPECT_THROW(reg::optimise_pose_graph({Ti}, {{0, 3, Z, reg::Matrix6d::Identity()}}, {}), std::invalid_argument);
+  EXPECT_THROW(reg::optimise_pose_graph({Ti}, {{0, 3, Z, georeg::Matrix6d::Identity()}}, {}), std::invalid_argument);
 }
 
 // Simulated drift: a 200-frame drive (1 m/frame, gentle turns); the odometry has a heading bias
@@ -199,14 +199,14 @@ TEST(OdometryFusion, RemovesSimulatedDriftWithPriors) {
   frames[0].T_world_sensor = Eigen::Isometry3d::Identity();
   const double sr = 2e-4, st = 2e-3;  // odometry white noise per frame [rad, m]
   for (std::size_t k = 1; k < N; ++k) {
-    reg::Vector6d step;
+    georeg::Vector6d step;
     step << 0.0, 0.0, 0.02 * std::sin(0.03 * k), 1.0, 0.0, 0.0;
-    truth[k] = truth[k - 1] * reg::se3_exp(step);
-    reg::Vector6d meas = step;
+    truth[k] = truth[k - 1] * georeg::se3_exp(step);
+    georeg::Vector6d meas = step;
     meas(2) += 0.05 * M_PI / 180.0;
     meas(3) *= 1.01;
     meas += random_twist(rng, sr, st);
-    frames[k].T_world_sensor = frames[k - 1].T_world_sensor * reg::se3_exp(meas);
+    frames[k].T_world_sensor = frames[k - 1].T_world_sensor * georeg::se3_exp(meas);
     frames[k].registered = true;
     frames[k].covariance.setZero();
     frames[k].covariance.diagonal() << sr * sr, sr * sr, sr * sr, st * st, st * st, st * st;
@@ -220,7 +220,7 @@ TEST(OdometryFusion, RemovesSimulatedDriftWithPriors) {
   for (std::size_t k = 0; k < N; ++k) {
     reg::PoseGraphPrior p;
     p.i = k;
-    p.T_world_i = T_world_start * truth[k] * reg::se3_exp(random_twist(rng, pr, pt));
+    p.T_world_i = T_world_start * truth[k] * georeg::se3_exp(random_twist(rng, pr, pt));
     p.information.setZero();
     p.information.diagonal() << 1 / (pr * pr), 1 / (pr * pr), 1 / (pr * pr), 1 / (pt * pt), 1 / (pt * pt), 1 / (pt * pt);
     priors.push_back(p);

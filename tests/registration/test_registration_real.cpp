@@ -3,7 +3,7 @@
 
 #include "io/matrix_text.hpp"
 #include "io/point_cloud_io.hpp"
-#include "registration/registration.hpp"
+#include "registration/fine/registration.hpp"
 #include "real_pairs.hpp"
 #include "test_data.hpp"
 #include "test_support.hpp"

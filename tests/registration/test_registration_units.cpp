@@ -2,15 +2,15 @@
 // hash, downsampling, KD-tree against brute force, covariances, point Jacobians (numerically),
 // exact recovery of a known transform on a simulated scene, degenerate input and determinism.
 
-#include "registration/covariance.hpp"
-#include "registration/kdtree.hpp"
-#include "registration/lie.hpp"
-#include "registration/linear_system.hpp"
-#include "registration/preprocess.hpp"
-#include "registration/registration.hpp"
-#include "registration/robust_kernel.hpp"
-#include "registration/voxel_hash.hpp"
-#include "registration/voxel_map.hpp"
+#include "registration/preprocess/covariance.hpp"
+#include "registration/search/kdtree.hpp"
+#include "core/se3.hpp"
+#include "registration/factors/linear_system.hpp"
+#include "registration/preprocess/preprocess.hpp"
+#include "registration/fine/registration.hpp"
+#include "registration/factors/robust_kernel.hpp"
+#include "registration/search/voxel_hash.hpp"
+#include "registration/search/voxel_map.hpp"
 #include "test_support.hpp"
 
 #include <Eigen/Eigenvalues>

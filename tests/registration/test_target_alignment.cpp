@@ -1,4 +1,4 @@
-// Target-based alignment (registration/target_alignment.hpp, target_matching.hpp) and the target CSV
+// Target-based alignment (registration/targets/target_alignment.hpp, target_matching.hpp) and the target CSV
 // (io/target_csv.hpp) against simulated truth: Jacobians by numerical differences, the issue-4
 // must-holds (4 targets within 0.02 deg / 3 mm; a wrong correspondence flagged and excluded),
 // Helmert scale, a Monte Carlo check of the reported covariance, UTM-scale coordinates, matching
@@ -11,11 +11,11 @@
 #include "io/matrix_text.hpp"
 #include "io/point_cloud_io.hpp"
 #include "io/target_csv.hpp"
-#include "pipeline/simulate_targets.hpp"
-#include "registration/lie.hpp"
-#include "registration/registration.hpp"
-#include "registration/target_alignment.hpp"
-#include "registration/target_matching.hpp"
+#include "pipeline/simulation/simulate_targets.hpp"
+#include "core/se3.hpp"
+#include "registration/fine/registration.hpp"
+#include "registration/targets/target_alignment.hpp"
+#include "registration/targets/target_matching.hpp"
 #include "registration/test_support.hpp"
 #include "test_data.hpp"
 
@@ -31,6 +31,7 @@
 namespace {
 
 using namespace georeg::registration;
+using namespace georeg::simulation;
 using georeg::test::pose_error;
 
 constexpr double kSigmaAxis = 0.002 / 1.7320508075688772;  // 2 mm RMS 3-D [m]
@@ -100,7 +101,7 @@ TEST(TargetAlignment, MisclosureJacobianMatchesCentralDifferences) {
     Eigen::VectorXd x = Eigen::VectorXd::Zero(7);
     x(c) = h;
     auto f = [&](const Eigen::VectorXd& d) {
-      return target_misclosure(so3_exp(Eigen::Vector3d(d.head<3>())).toRotationMatrix() * R, t + d.segment<3>(3),
+      return target_misclosure(georeg::so3_exp(Eigen::Vector3d(d.head<3>())).toRotationMatrix() * R, t + d.segment<3>(3),
                                s + d(6), a, b, true);
     };
     const Eigen::Vector3d numeric = (f(x) - f(-x)) / (2.0 * h);
@@ -461,7 +462,7 @@ TEST(TargetAlignment, TargetsSimulatedIntoTheRealHdl32PairThenFine) {
   // Spheres (r 0.0725 m) put in front of real surfaces of the target scan, inserted into both real
   // scans (HDL-32E ray pattern, 2 mm range noise); their known centres + 2 mm RMS noise stand for
   // the detections (the detector is another engineer's part). Target transform, then GICP from it.
-  namespace pl = georeg::pipeline;
+  namespace pl = georeg::simulation;
   const std::string dir = georeg::test::data_path("pointclouds/hdl32_lidar_pair_koide/small_gicp/");
   const georeg::io::PointCloud source = georeg::io::read_point_cloud(dir + "source.ply");
   const georeg::io::PointCloud target = georeg::io::read_point_cloud(dir + "target.ply");

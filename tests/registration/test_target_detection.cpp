@@ -1,12 +1,12 @@
 // Sphere and checkerboard target detection (issue 4 item 3), on targets simulated into REAL scans
-// (pipeline/simulate_targets.hpp) with a TLS-density ray pattern and 2 mm range noise, and on the
+// (pipeline/simulation/simulate_targets.hpp) with a TLS-density ray pattern and 2 mm range noise, and on the
 // real scans alone (false detections).
 
-#include "registration/checkerboard_target.hpp"
-#include "registration/sphere_target.hpp"
+#include "registration/targets/checkerboard_target.hpp"
+#include "registration/targets/sphere_target.hpp"
 
 #include "io/point_cloud_io.hpp"
-#include "pipeline/simulate_targets.hpp"
+#include "pipeline/simulation/simulate_targets.hpp"
 #include "target_test_support.hpp"
 #include "test_data.hpp"
 
@@ -26,6 +26,7 @@
 namespace {
 
 using namespace georeg;
+using namespace georeg::simulation;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 
@@ -63,9 +64,9 @@ std::vector<Eigen::Vector3d> clear_directions(const io::PointCloud& cloud, const
 }
 
 struct SimulatedTargets {
-  pipeline::TargetInsertionResult scan;
-  std::vector<pipeline::SphereTarget> spheres;
-  std::vector<pipeline::CheckerboardTarget> boards;
+  simulation::TargetInsertionResult scan;
+  std::vector<simulation::SphereTarget> spheres;
+  std::vector<simulation::CheckerboardTarget> boards;
 };
 
 /// Spheres (r = 0.0725 m) and 0.3 m 2 x 2 boards at 3..30 m simulated into `real` by a TLS pattern
@@ -83,12 +84,12 @@ SimulatedTargets simulate(const io::PointCloud& real, std::uint64_t seed, double
   for (std::size_t k = 0; k < dirs.size(); ++k) {
     const double range = all[k];
     if (k < ranges.size()) {
-      pipeline::SphereTarget s;
+      simulation::SphereTarget s;
       s.id = static_cast<int>(k);
       s.centre = range * dirs[k];
       t.spheres.push_back(s);
     } else {
-      pipeline::CheckerboardTarget b;
+      simulation::CheckerboardTarget b;
       b.id = static_cast<int>(k);
       b.centre = range * dirs[k];
       // Facing the scanner, turned 20 deg about the vertical: an oblique view.
@@ -97,8 +98,8 @@ SimulatedTargets simulate(const io::PointCloud& real, std::uint64_t seed, double
       t.boards.push_back(b);
     }
   }
-  const pipeline::TargetInsertionOptions o = test::tls_target_insertion(seed);
-  t.scan = pipeline::insert_targets(real, t.spheres, t.boards, o);
+  const simulation::TargetInsertionOptions o = test::tls_target_insertion(seed);
+  t.scan = simulation::insert_targets(real, t.spheres, t.boards, o);
   return t;
 }
 
@@ -199,7 +200,7 @@ TEST(SphereDetection, TargetsSimulatedIntoRealScans) {
     time_ms += ms_since(t0);
     ++scans;
     std::vector<bool> matched(r.spheres.size(), false);
-    for (const pipeline::SphereTarget& s : sim.spheres) {
+    for (const simulation::SphereTarget& s : sim.spheres) {
       if (s.centre.norm() > 30.0 + 1e-9) continue;
       ++truth_total;
       const int j = test::nearest_detection(r.spheres, s.centre, 0.05);
@@ -239,7 +240,7 @@ TEST(SphereDetection, FreeRadiusEstimate) {
   const registration::SphereDetectionResult r = registration::detect_spheres(sim.scan.cloud, o);
   double ss = 0.0;
   std::size_t n = 0;
-  for (const pipeline::SphereTarget& s : sim.spheres) {
+  for (const simulation::SphereTarget& s : sim.spheres) {
     const int j = test::nearest_detection(r.spheres, s.centre, 0.05);
     ASSERT_GE(j, 0) << "sphere at " << s.centre.norm() << " m";
     EXPECT_NEAR(r.spheres[j].radius_m, s.radius_m, std::max(0.003, 4.0 * r.spheres[j].radius_sigma_m));
@@ -302,7 +303,7 @@ TEST(CheckerboardDetection, TargetsSimulatedIntoRealScans) {
     time_ms += ms_since(t0);
     ++scans;
     std::vector<bool> matched(r.boards.size(), false);
-    for (const pipeline::CheckerboardTarget& b : sim.boards) {
+    for (const simulation::CheckerboardTarget& b : sim.boards) {
       if (b.centre.norm() > 30.0 + 1e-9) continue;
       ++truth_total;
       const int j = test::nearest_detection(r.boards, b.centre, 0.05);
@@ -352,7 +353,7 @@ TEST(CheckerboardDetection, EdgesAlignedWithScanLines) {
   const SimulatedTargets sim = simulate(koide_scan("target.ply"), 31, 0.0);
   const registration::CheckerboardDetectionResult r = registration::detect_checkerboards(sim.scan.cloud, {});
   double ss = 0.0;
-  for (const pipeline::CheckerboardTarget& b : sim.boards) {
+  for (const simulation::CheckerboardTarget& b : sim.boards) {
     const int j = test::nearest_detection(r.boards, b.centre, 0.05);
     ASSERT_GE(j, 0) << "board at " << b.centre.norm() << " m not detected";
     const double e = (r.boards[j].centre - b.centre).norm();

@@ -1,5 +1,5 @@
 // Issue 4, "Targets" must-hold, end to end: sphere targets (r = 0.0725 m, 2 mm range noise) and
-// checkerboard targets simulated into the REAL HDL-32E pair (pipeline/simulate_targets.hpp, a
+// checkerboard targets simulated into the REAL HDL-32E pair (pipeline/simulation/simulate_targets.hpp, a
 // TLS-density ray pattern as in test_target_detection.cpp), DETECTED in both scans
 // (detect_spheres, detect_checkerboards), MATCHED without ids (match_targets), ADJUSTED with the
 // detections' covariances (align_targets), and a wrong correspondence flagged and excluded.
@@ -12,11 +12,11 @@
 
 #include "io/matrix_text.hpp"
 #include "io/point_cloud_io.hpp"
-#include "pipeline/simulate_targets.hpp"
-#include "registration/checkerboard_target.hpp"
-#include "registration/sphere_target.hpp"
-#include "registration/target_alignment.hpp"
-#include "registration/target_matching.hpp"
+#include "pipeline/simulation/simulate_targets.hpp"
+#include "registration/targets/checkerboard_target.hpp"
+#include "registration/targets/sphere_target.hpp"
+#include "registration/targets/target_alignment.hpp"
+#include "registration/targets/target_matching.hpp"
 #include "registration/test_support.hpp"
 #include "target_test_support.hpp"
 #include "test_data.hpp"
@@ -34,8 +34,9 @@
 namespace {
 
 using namespace georeg;
+using namespace georeg::simulation;
 namespace reg = georeg::registration;
-namespace pl = georeg::pipeline;
+namespace pl = georeg::simulation;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 

@@ -2,10 +2,10 @@
 // and on the real comma2k19 drive against the values its reference implies (folder README).
 
 #include "test_data.hpp"
-#include "trajectory/baseline_calibration.hpp"
-#include "trajectory/geodesy.hpp"
-#include "trajectory/npy.hpp"
-#include "trajectory/sensor_error_model.hpp"
+#include "trajectory/calibration/baseline_calibration.hpp"
+#include "trajectory/geodesy/geodesy.hpp"
+#include "io/npy.hpp"
+#include "trajectory/calibration/sensor_error_model.hpp"
 
 #include <gtest/gtest.h>
 

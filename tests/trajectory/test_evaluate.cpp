@@ -4,9 +4,9 @@
 // different world frames; counts of unmatched epochs; and the comma2k19 u-blox fixes against the
 // fused reference, whose horizontal RMS the dataset README states (1.47 m at t_boot_s).
 
-#include "trajectory/evaluate.hpp"
-#include "trajectory/navigation_solution.hpp"
-#include "trajectory/pose_trajectory_io.hpp"
+#include "trajectory/poses/evaluate.hpp"
+#include "trajectory/poses/navigation_solution.hpp"
+#include "trajectory/poses/pose_trajectory_io.hpp"
 
 #include "test_data.hpp"
 

@@ -1,9 +1,9 @@
-// trajectory/geodesy against Karney's exact reference points (GeographicLib test data, see
+// trajectory/geodesy/geodesy against Karney's exact reference points (GeographicLib test data, see
 // $GEOREG_DATA/geodesy/README.md) and against closed-form or numeric checks: ECEF round trips,
 // ENU axes, UTM at survey scale, south hemisphere, UPS, EPSG codes, azimuth vs grid bearing, and
 // the bad-input errors. Each check prints the largest error it met.
 
-#include "trajectory/geodesy.hpp"
+#include "trajectory/geodesy/geodesy.hpp"
 
 #include "test_data.hpp"
 

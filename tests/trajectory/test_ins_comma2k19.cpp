@@ -4,11 +4,11 @@
 #include "io/sensor_csv.hpp"
 #include "pipeline/sensor_calibration.hpp"
 #include "test_data.hpp"
-#include "trajectory/ins_filter.hpp"
-#include "trajectory/evaluate.hpp"
-#include "trajectory/ins_output.hpp"
-#include "trajectory/ins_smoother.hpp"
-#include "trajectory/pose_trajectory_io.hpp"
+#include "trajectory/ins/ins_filter.hpp"
+#include "trajectory/poses/evaluate.hpp"
+#include "trajectory/ins/ins_output.hpp"
+#include "trajectory/ins/ins_smoother.hpp"
+#include "trajectory/poses/pose_trajectory_io.hpp"
 
 #include <gtest/gtest.h>
 
@@ -59,7 +59,7 @@ struct Errors {
   double h_rms = 0, heading_rms_deg = 0, max_h = 0;
 };
 
-/// Horizontal and heading errors of the epochs against the reference (trajectory/evaluate.hpp).
+/// Horizontal and heading errors of the epochs against the reference (trajectory/poses/evaluate.hpp).
 Errors evaluate(const InsSolution& s, const PoseTrajectory& ref) {
   EvaluateOptions o;
   o.rpe = false;

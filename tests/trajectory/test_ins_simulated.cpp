@@ -1,13 +1,13 @@
-// The 3-D INS filter on simulated drives (trajectory/simulate.hpp) where the truth is exact: its
+// The 3-D INS filter on simulated drives (pipeline/simulation/simulate.hpp) where the truth is exact: its
 // covariance tells the truth (NEES), calibration states land within 3 sigma of the simulated
 // values, and on clean data the global test rejects about alpha of the updates.
 
 #include "test_data.hpp"
-#include "io/distributions.hpp"
-#include "trajectory/ins_filter.hpp"
-#include "trajectory/ins_simulation.hpp"
-#include "trajectory/ins_smoother.hpp"
-#include "trajectory/simulate.hpp"
+#include "core/distributions.hpp"
+#include "trajectory/ins/ins_filter.hpp"
+#include "pipeline/simulation/ins_simulation.hpp"
+#include "trajectory/ins/ins_smoother.hpp"
+#include "pipeline/simulation/simulate.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,7 +16,7 @@
 #include <limits>
 
 using namespace georeg::trajectory;
-namespace io = georeg::io;
+using namespace georeg::simulation;
 namespace ins = georeg::trajectory::ins;
 
 namespace {
@@ -104,7 +104,7 @@ TEST_P(InsSimulated, CovarianceTellsTheTruthAndTestsRejectAboutAlpha) {
                 c.gnss_updates);
   }
   // Average NEES of 9 states over kRuns runs: within the two-sided 95 % band of chi^2(9 kRuns) / kRuns.
-  const double lo = io::chi_square_quantile(0.025, 9.0 * kRuns) / kRuns, hi = io::chi_square_quantile(0.975, 9.0 * kRuns) / kRuns;
+  const double lo = georeg::chi_square_quantile(0.025, 9.0 * kRuns) / kRuns, hi = georeg::chi_square_quantile(0.975, 9.0 * kRuns) / kRuns;
   RecordProperty("mean_nees", std::to_string(nees));
   RecordProperty("nees_band", std::to_string(lo) + " .. " + std::to_string(hi));
   std::printf("%s: mean NEES %.2f, 95 %% band %.2f .. %.2f\n", k.name, nees, lo, hi);

@@ -1,15 +1,14 @@
-// tested_update (trajectory/kalman_update.hpp) against closed-form numbers: the scalar and 2-D
+// tested_update (trajectory/estimation/kalman_update.hpp) against closed-form numbers: the scalar and 2-D
 // Kalman update, global test, w-test, Baarda's MDB, and data snooping excluding a planted outlier.
 
-#include "io/distributions.hpp"
-#include "trajectory/kalman_update.hpp"
+#include "core/distributions.hpp"
+#include "trajectory/estimation/kalman_update.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 using namespace georeg::trajectory;
-namespace io = georeg::io;
 
 TEST(TestedUpdate, ScalarCaseMatchesClosedForm) {
   // x- = 0, P- = 4, one observation with R = 1 and d = 1: Q_dd = 5, K = 4/5, P+ = P R / (P + R).
@@ -20,7 +19,7 @@ TEST(TestedUpdate, ScalarCaseMatchesClosedForm) {
   EXPECT_NEAR(x(0), 0.8, 1e-15);
   EXPECT_NEAR(P(0, 0), 0.8, 1e-15);
   EXPECT_NEAR(t.global_statistic, 0.2, 1e-15);  // d^2 / Q_dd
-  EXPECT_NEAR(t.global_critical, io::chi_square_quantile(0.99, 1.0), 1e-12);
+  EXPECT_NEAR(t.global_critical, georeg::chi_square_quantile(0.99, 1.0), 1e-12);
   EXPECT_NEAR(t.global_critical, 6.634896601021214, 1e-10);
   EXPECT_TRUE(t.global_passed);
   ASSERT_EQ(t.w.size(), 1u);

@@ -1,4 +1,4 @@
-// Planar Kalman models (trajectory/planar_models.hpp) and their filter + RTS smoother:
+// Planar Kalman models (trajectory/planar/planar_models.hpp) and their filter + RTS smoother:
 //  - Jacobians of every model against central differences;
 //  - simulated drives whose truth follows each model's discrete process exactly: NEES within the
 //    95 % chi^2 band, the global test rejecting alpha of clean updates (binomial 99 % band), the
@@ -6,12 +6,12 @@
 //  - the real comma2k19 drive (u-blox + gyro + CAN speed) against its reference pose, and ten
 //    displaced fixes that data snooping must find and exclude.
 
-#include "trajectory/pose_trajectory_io.hpp"
+#include "trajectory/poses/pose_trajectory_io.hpp"
 #include "pipeline/sensor_calibration.hpp"
 #include "test_data.hpp"
-#include "io/distributions.hpp"
-#include "trajectory/geodesy.hpp"
-#include "trajectory/planar_filter.hpp"
+#include "core/distributions.hpp"
+#include "trajectory/geodesy/geodesy.hpp"
+#include "trajectory/planar/planar_filter.hpp"
 
 #include <gtest/gtest.h>
 
@@ -22,7 +22,6 @@
 #include <random>
 
 using namespace georeg::trajectory;
-namespace io = georeg::io;
 namespace pl = georeg::pipeline;
 
 namespace {
@@ -188,7 +187,7 @@ TEST(PlanarFilter, SimulatedDrivesAreConsistent) {
     const SimFigures f = simulate(c.kind, c.noise, c.omega0, runs, 60.0);
     const double m = c.kind == PlanarModelKind::StraightLine ? 4.0 : 5.0;
     // Average of `runs` independent NEES ~ chi^2(runs * m) / runs.
-    const double lo = io::chi_square_quantile(0.025, runs * m) / runs, hi = io::chi_square_quantile(0.975, runs * m) / runs;
+    const double lo = georeg::chi_square_quantile(0.025, runs * m) / runs, hi = georeg::chi_square_quantile(0.975, runs * m) / runs;
     // Binomial 99 % band of the rejection count around alpha (normal approximation, n alpha ~ 100+).
     const double alpha = TestLevels{}.alpha_global, n = static_cast<double>(f.updates);
     const double half = 2.576 * std::sqrt(n * alpha * (1.0 - alpha));

@@ -5,8 +5,8 @@
 // files raising io::InputError that names the file and the line; the comma2k19 readers on the real
 // files.
 
-#include "trajectory/navigation_solution.hpp"
-#include "trajectory/pose_trajectory_io.hpp"
+#include "trajectory/poses/navigation_solution.hpp"
+#include "trajectory/poses/pose_trajectory_io.hpp"
 
 #include "io/error.hpp"
 #include "test_data.hpp"

@@ -1,11 +1,11 @@
-// Sensor simulator (trajectory/simulate.hpp): the error-free IMU integrates back to the path with
-// the mechanisation of trajectory/earth_model.hpp; noise, bias walk, scale and quantisation have
+// Sensor simulator (pipeline/simulation/simulate.hpp): the error-free IMU integrates back to the path with
+// the mechanisation of trajectory/geodesy/earth_model.hpp; noise, bias walk, scale and quantisation have
 // the stated statistics; GNSS outages, outliers, latency and lever arms are where the truth says;
 // runs are reproducible from the seed; the files read back through the example column maps.
 
 #include "io/sensor_csv.hpp"
 #include "test_data.hpp"
-#include "trajectory/simulate.hpp"
+#include "pipeline/simulation/simulate.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,6 +20,7 @@
 #include <vector>
 
 using namespace georeg::trajectory;
+using namespace georeg::simulation;
 
 namespace georeg::trajectory {
 // Test names and messages show the shape ("circle"), not its bytes.

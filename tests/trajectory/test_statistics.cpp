@@ -1,8 +1,8 @@
 // Distributions (normal, Student-t, incomplete beta) against closed forms and table values, the
 // coverage of the confidence intervals by Monte Carlo, and the interval reduction on exact data.
 
-#include "io/distributions.hpp"
-#include "trajectory/interval_statistics.hpp"
+#include "core/distributions.hpp"
+#include "trajectory/time/interval_statistics.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,48 +13,47 @@
 #include <random>
 
 using namespace georeg::trajectory;
-namespace io = georeg::io;
 
 TEST(Distributions, NormalQuantileMatchesTableAndSymmetry) {
-  EXPECT_NEAR(io::normal_quantile(0.975), 1.959963984540054, 1e-14);
-  EXPECT_NEAR(io::normal_quantile(0.999), 3.090232306167814, 1e-13);
-  EXPECT_NEAR(io::normal_quantile(0.5), 0.0, 1e-15);
+  EXPECT_NEAR(georeg::normal_quantile(0.975), 1.959963984540054, 1e-14);
+  EXPECT_NEAR(georeg::normal_quantile(0.999), 3.090232306167814, 1e-13);
+  EXPECT_NEAR(georeg::normal_quantile(0.5), 0.0, 1e-15);
   // Symmetry only where 1 - p is exact enough (at p = 1e-12 the rounding of 1 - p alone moves
   // the quantile by 3e-6); the CDF check holds deep in the tail too.
   for (double p : {1e-6, 0.01, 0.2, 0.4}) {
-    EXPECT_NEAR(io::normal_quantile(p), -io::normal_quantile(1.0 - p), 1e-9 * std::max(1.0, std::abs(io::normal_quantile(p))));
+    EXPECT_NEAR(georeg::normal_quantile(p), -georeg::normal_quantile(1.0 - p), 1e-9 * std::max(1.0, std::abs(georeg::normal_quantile(p))));
   }
   for (double p : {1e-12, 1e-6, 0.01, 0.2, 0.4}) {
-    EXPECT_NEAR(0.5 * std::erfc(-io::normal_quantile(p) / std::sqrt(2.0)), p, 1e-14 + 1e-12 * p);
+    EXPECT_NEAR(0.5 * std::erfc(-georeg::normal_quantile(p) / std::sqrt(2.0)), p, 1e-14 + 1e-12 * p);
   }
-  EXPECT_THROW(io::normal_quantile(0.0), std::invalid_argument);
-  EXPECT_THROW(io::normal_quantile(1.0), std::invalid_argument);
+  EXPECT_THROW(georeg::normal_quantile(0.0), std::invalid_argument);
+  EXPECT_THROW(georeg::normal_quantile(1.0), std::invalid_argument);
 }
 
 TEST(Distributions, IncompleteBetaClosedForms) {
   for (double x : {0.0, 0.1, 0.37, 0.5, 0.9, 1.0}) {
-    EXPECT_NEAR(io::incomplete_beta(1.0, 1.0, x), x, 1e-14);
-    EXPECT_NEAR(io::incomplete_beta(3.0, 1.0, x), x * x * x, 1e-14);
-    EXPECT_NEAR(io::incomplete_beta(1.0, 4.0, x), 1.0 - std::pow(1.0 - x, 4.0), 1e-14);
-    EXPECT_NEAR(io::incomplete_beta(2.5, 7.0, x) + io::incomplete_beta(7.0, 2.5, 1.0 - x), 1.0, 1e-13);  // symmetry
+    EXPECT_NEAR(georeg::incomplete_beta(1.0, 1.0, x), x, 1e-14);
+    EXPECT_NEAR(georeg::incomplete_beta(3.0, 1.0, x), x * x * x, 1e-14);
+    EXPECT_NEAR(georeg::incomplete_beta(1.0, 4.0, x), 1.0 - std::pow(1.0 - x, 4.0), 1e-14);
+    EXPECT_NEAR(georeg::incomplete_beta(2.5, 7.0, x) + georeg::incomplete_beta(7.0, 2.5, 1.0 - x), 1.0, 1e-13);  // symmetry
   }
-  EXPECT_THROW(io::incomplete_beta(0.0, 1.0, 0.5), std::invalid_argument);
+  EXPECT_THROW(georeg::incomplete_beta(0.0, 1.0, 0.5), std::invalid_argument);
 }
 
 TEST(Distributions, StudentTQuantileMatchesClosedFormsAndTables) {
   for (double p : {0.001, 0.025, 0.1, 0.3, 0.6, 0.9, 0.975, 0.9995}) {
-    EXPECT_NEAR(io::student_t_quantile(p, 1.0), std::tan(M_PI * (p - 0.5)), 1e-9 * std::max(1.0, std::abs(std::tan(M_PI * (p - 0.5)))));
-    EXPECT_NEAR(io::student_t_quantile(p, 2.0), (2 * p - 1) / std::sqrt(2 * p * (1 - p)), 1e-10);
+    EXPECT_NEAR(georeg::student_t_quantile(p, 1.0), std::tan(M_PI * (p - 0.5)), 1e-9 * std::max(1.0, std::abs(std::tan(M_PI * (p - 0.5)))));
+    EXPECT_NEAR(georeg::student_t_quantile(p, 2.0), (2 * p - 1) / std::sqrt(2 * p * (1 - p)), 1e-10);
     for (double dof : {3.0, 7.5, 29.0, 200.0}) {
-      EXPECT_NEAR(io::student_t_cdf(io::student_t_quantile(p, dof), dof), p, 1e-12) << "p " << p << " dof " << dof;
+      EXPECT_NEAR(georeg::student_t_cdf(georeg::student_t_quantile(p, dof), dof), p, 1e-12) << "p " << p << " dof " << dof;
     }
   }
   // Table values (e.g. ISO 16269-6 / any statistics table).
-  EXPECT_NEAR(io::student_t_quantile(0.975, 10.0), 2.228138851986274, 1e-11);
-  EXPECT_NEAR(io::student_t_quantile(0.975, 30.0), 2.042272456301238, 1e-11);
-  EXPECT_NEAR(io::student_t_quantile(0.95, 5.0), 2.015048373333024, 1e-11);
-  EXPECT_NEAR(io::student_t_quantile(0.975, 1e7), io::normal_quantile(0.975), 1e-6);
-  EXPECT_THROW(io::student_t_quantile(0.5, 0.0), std::invalid_argument);
+  EXPECT_NEAR(georeg::student_t_quantile(0.975, 10.0), 2.228138851986274, 1e-11);
+  EXPECT_NEAR(georeg::student_t_quantile(0.975, 30.0), 2.042272456301238, 1e-11);
+  EXPECT_NEAR(georeg::student_t_quantile(0.95, 5.0), 2.015048373333024, 1e-11);
+  EXPECT_NEAR(georeg::student_t_quantile(0.975, 1e7), georeg::normal_quantile(0.975), 1e-6);
+  EXPECT_THROW(georeg::student_t_quantile(0.5, 0.0), std::invalid_argument);
 }
 
 TEST(IntervalStatistics, ConfidenceIntervalsCoverTheMeanAtTheirLevel) {
@@ -99,7 +98,7 @@ TEST(IntervalStatistics, ExactValuesWeightsGapsAndBadInput) {
   EXPECT_DOUBLE_EQ(a.min, 1.0);
   EXPECT_DOUBLE_EQ(a.max, 6.0);
   EXPECT_NEAR(a.std_dev, std::sqrt(7.0), 1e-15);
-  EXPECT_NEAR(a.ci_t_high - a.mean, io::student_t_quantile(0.975, 2.0) * std::sqrt(7.0 / 3.0), 1e-12);
+  EXPECT_NEAR(a.ci_t_high - a.mean, georeg::student_t_quantile(0.975, 2.0) * std::sqrt(7.0 / 3.0), 1e-12);
   const IntervalStatistics& b = r.intervals[1];
   EXPECT_DOUBLE_EQ(b.t_begin_s, 3.0);
   EXPECT_DOUBLE_EQ(b.median, 5.0);  // even count: mean of the two middle values (4, 6)
@@ -129,45 +128,45 @@ TEST(IntervalStatistics, ExactValuesWeightsGapsAndBadInput) {
 TEST(Distributions, ChiSquareMatchesClosedFormsAndTables) {
   // dof 2: F(x) = 1 - exp(-x/2) exactly; dof 1: F(x) = erf(sqrt(x/2)).
   for (double x : {0.01, 0.5, 2.0, 7.3, 40.0}) {
-    EXPECT_NEAR(io::chi_square_cdf(x, 2.0), -std::expm1(-0.5 * x), 1e-14);
-    EXPECT_NEAR(io::chi_square_cdf(x, 1.0), std::erf(std::sqrt(0.5 * x)), 1e-14);
+    EXPECT_NEAR(georeg::chi_square_cdf(x, 2.0), -std::expm1(-0.5 * x), 1e-14);
+    EXPECT_NEAR(georeg::chi_square_cdf(x, 1.0), std::erf(std::sqrt(0.5 * x)), 1e-14);
   }
-  EXPECT_EQ(io::chi_square_cdf(0.0, 3.0), 0.0);
-  EXPECT_EQ(io::chi_square_cdf(-1.0, 3.0), 0.0);
+  EXPECT_EQ(georeg::chi_square_cdf(0.0, 3.0), 0.0);
+  EXPECT_EQ(georeg::chi_square_cdf(-1.0, 3.0), 0.0);
   // Table values (any chi^2 table, 3 decimals; the 1-D ones are z^2 to full precision).
-  EXPECT_NEAR(io::chi_square_quantile(0.95, 1.0), 3.841458820694124, 1e-11);
-  EXPECT_NEAR(io::chi_square_quantile(0.95, 2.0), 5.991464547107979, 1e-11);
-  EXPECT_NEAR(io::chi_square_quantile(0.95, 3.0), 7.814727903251178, 1e-10);
-  EXPECT_NEAR(io::chi_square_quantile(0.95, 10.0), 18.307038053275146, 1e-10);
-  EXPECT_NEAR(io::chi_square_quantile(0.99, 2.0), 9.210340371976184, 1e-11);
-  EXPECT_NEAR(io::chi_square_quantile(0.025, 100.0), 74.22192747492, 1e-6);
-  EXPECT_NEAR(io::chi_square_quantile(0.975, 100.0), 129.56119718583, 1e-6);
+  EXPECT_NEAR(georeg::chi_square_quantile(0.95, 1.0), 3.841458820694124, 1e-11);
+  EXPECT_NEAR(georeg::chi_square_quantile(0.95, 2.0), 5.991464547107979, 1e-11);
+  EXPECT_NEAR(georeg::chi_square_quantile(0.95, 3.0), 7.814727903251178, 1e-10);
+  EXPECT_NEAR(georeg::chi_square_quantile(0.95, 10.0), 18.307038053275146, 1e-10);
+  EXPECT_NEAR(georeg::chi_square_quantile(0.99, 2.0), 9.210340371976184, 1e-11);
+  EXPECT_NEAR(georeg::chi_square_quantile(0.025, 100.0), 74.22192747492, 1e-6);
+  EXPECT_NEAR(georeg::chi_square_quantile(0.975, 100.0), 129.56119718583, 1e-6);
   for (double p : {1e-6, 0.01, 0.3, 0.5, 0.9, 0.999999}) {
     for (double dof : {0.5, 1.0, 4.0, 17.5, 1000.0}) {
-      EXPECT_NEAR(io::chi_square_cdf(io::chi_square_quantile(p, dof), dof), p, 1e-12 * std::max(1.0, 1e3 * p))
+      EXPECT_NEAR(georeg::chi_square_cdf(georeg::chi_square_quantile(p, dof), dof), p, 1e-12 * std::max(1.0, 1e3 * p))
           << "p " << p << " dof " << dof;
     }
   }
-  EXPECT_THROW(io::chi_square_quantile(1.0, 2.0), std::invalid_argument);
-  EXPECT_THROW(io::chi_square_cdf(1.0, 0.0), std::invalid_argument);
+  EXPECT_THROW(georeg::chi_square_quantile(1.0, 2.0), std::invalid_argument);
+  EXPECT_THROW(georeg::chi_square_cdf(1.0, 0.0), std::invalid_argument);
 }
 
 TEST(Distributions, NoncentralityForPowerIsBaardasLambda0) {
-  const double lambda1 = io::noncentrality_for_power(0.001, 0.80, 1.0);
+  const double lambda1 = georeg::noncentrality_for_power(0.001, 0.80, 1.0);
   RecordProperty("lambda0_alpha0.001_power0.80", std::to_string(lambda1));
   EXPECT_NEAR(lambda1, 17.07, 0.005);  // Baarda (1968)
   // 1-D closed form (z_{1-alpha/2} + z_power)^2; the far tail it neglects is Phi(-7.4) ~ 1e-13.
-  const double z = io::normal_quantile(1.0 - 0.0005) + io::normal_quantile(0.80);
+  const double z = georeg::normal_quantile(1.0 - 0.0005) + georeg::normal_quantile(0.80);
   EXPECT_NEAR(lambda1, z * z, 1e-6);
-  const double z05 = io::normal_quantile(0.975) + io::normal_quantile(0.80);
-  EXPECT_NEAR(io::noncentrality_for_power(0.05, 0.80, 1.0), z05 * z05, 1e-3);  // 7.85
+  const double z05 = georeg::normal_quantile(0.975) + georeg::normal_quantile(0.80);
+  EXPECT_NEAR(georeg::noncentrality_for_power(0.05, 0.80, 1.0), z05 * z05, 1e-3);  // 7.85
   // dof 2: the power P(chi'^2(2, lambda) > chi^2(2, 0.999)) = 0.800000012 at lambda 19.662386, checked
   // here by Simpson integration of the Rice density (independent of the Poisson mixture used).
-  const double lambda2 = io::noncentrality_for_power(0.001, 0.80, 2.0);
-  const double lambda3 = io::noncentrality_for_power(0.001, 0.80, 3.0);
+  const double lambda2 = georeg::noncentrality_for_power(0.001, 0.80, 2.0);
+  const double lambda3 = georeg::noncentrality_for_power(0.001, 0.80, 3.0);
   EXPECT_NEAR(lambda2, 19.662386, 1e-4);
   EXPECT_GT(lambda2, lambda1);
   EXPECT_GT(lambda3, lambda2);
   RecordProperty("lambda0_dof2_dof3", std::to_string(lambda2) + " " + std::to_string(lambda3));
-  EXPECT_THROW(io::noncentrality_for_power(0.0, 0.8, 1.0), std::invalid_argument);
+  EXPECT_THROW(georeg::noncentrality_for_power(0.0, 0.8, 1.0), std::invalid_argument);
 }

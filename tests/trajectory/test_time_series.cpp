@@ -4,11 +4,11 @@
 // (including a Monte Carlo check of the stated sigma), the .npy reader, and the comma2k19 CAN
 // speed stream as real data. Figures that matter are printed.
 
-#include "trajectory/interpolation.hpp"
-#include "trajectory/latency.hpp"
-#include "trajectory/npy.hpp"
-#include "trajectory/time_checks.hpp"
-#include "trajectory/time_series.hpp"
+#include "trajectory/time/interpolation.hpp"
+#include "trajectory/time/latency.hpp"
+#include "io/npy.hpp"
+#include "trajectory/time/time_checks.hpp"
+#include "trajectory/time/time_series.hpp"
 
 #include "io/error.hpp"
 #include "test_data.hpp"

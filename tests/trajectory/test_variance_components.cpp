@@ -1,13 +1,13 @@
-// Variance-component estimation (trajectory/variance_components.hpp): a filter told the wrong
+// Variance-component estimation (trajectory/estimation/variance_components.hpp): a filter told the wrong
 // noise of a sensor finds the right factor, on a linear model where the answer is exact in
 // expectation and on simulated drives through the INS filter, and adaptation restores the tests.
 
-#include "io/distributions.hpp"
-#include "trajectory/ins_filter.hpp"
-#include "trajectory/ins_simulation.hpp"
-#include "trajectory/kalman_update.hpp"
-#include "trajectory/simulate.hpp"
-#include "trajectory/variance_components.hpp"
+#include "core/distributions.hpp"
+#include "trajectory/ins/ins_filter.hpp"
+#include "pipeline/simulation/ins_simulation.hpp"
+#include "trajectory/estimation/kalman_update.hpp"
+#include "pipeline/simulation/simulate.hpp"
+#include "trajectory/estimation/variance_components.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,6 +15,7 @@
 #include <random>
 
 using namespace georeg::trajectory;
+using namespace georeg::simulation;
 
 namespace {
 

@@ -1,0 +1,312 @@
+#include "registration/fine/registration.hpp"
+
+#include "registration/preprocess/covariance.hpp"
+#include "registration/factors/gicp_factor.hpp"
+#include "registration/factors/icp_factor.hpp"
+#include "registration/search/kdtree.hpp"
+#include "registration/factors/ndt_factor.hpp"
+#include "registration/search/ndt_map.hpp"
+#include "registration/fine/optimizer.hpp"
+#include "registration/factors/plane_factor.hpp"
+#include "registration/preprocess/preprocess.hpp"
+#include "registration/fine/reduction.hpp"
+#include "registration/fine/stability.hpp"
+#include "registration/search/voxel_map.hpp"
+
+#include <Eigen/Cholesky>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+
+namespace georeg::registration {
+
+Method parse_method(const std::string& name) {
+  if (name == "icp") return Method::PointToPoint;
+  if (name == "plane") return Method::PointToPlane;
+  if (name == "gicp") return Method::GICP;
+  if (name == "ndt") return Method::NDT;
+  throw std::invalid_argument("unknown method '" + name + "' (expected icp, plane, gicp or ndt)");
+}
+
+const char* method_name(Method m) {
+  switch (m) {
+    case Method::PointToPoint: return "icp";
+    case Method::PointToPlane: return "plane";
+    case Method::GICP: return "gicp";
+    case Method::NDT: return "ndt";
+  }
+  return "?";
+}
+
+NeighborSearch parse_neighbor_search(const std::string& name) {
+  if (name == "kdtree") return NeighborSearch::KdTree;
+  if (name == "voxelmap") return NeighborSearch::VoxelMap;
+  throw std::invalid_argument("unknown neighbour search '" + name + "' (expected kdtree or voxelmap)");
+}
+
+const char* neighbor_search_name(NeighborSearch s) { return s == NeighborSearch::KdTree ? "kdtree" : "voxelmap"; }
+
+std::string RegistrationOptions::validate() const {
+  auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
+  if (!(voxel_size >= 0.0) || !std::isfinite(voxel_size)) return "voxel_size must be >= 0 [m]";
+  if (!positive(max_correspondence_distance)) return "max_correspondence_distance must be > 0 [m]";
+  if (!(initial_gate_factor >= 1.0)) return "initial_gate_factor must be >= 1";
+  if (!(gate_decay > 0.0 && gate_decay <= 1.0)) return "gate_decay must be in (0, 1]";
+  if (num_neighbors < 3) return "num_neighbors must be >= 3";
+  if (!positive(ndt_resolution)) return "ndt_resolution must be > 0 [m]";
+  if (!(ndt_outlier_ratio > 0.0 && ndt_outlier_ratio < 1.0)) return "ndt_outlier_ratio must be in (0, 1)";
+  if (!positive(kernel.scale)) return "kernel.scale must be > 0";
+  if (max_iterations < 1) return "max_iterations must be >= 1";
+  if (!positive(rotation_eps)) return "rotation_eps must be > 0 [rad]";
+  if (!positive(translation_eps)) return "translation_eps must be > 0 [m]";
+  if (!(degeneracy_threshold >= 0.0)) return "degeneracy_threshold must be >= 0";
+  if (threads < 1) return "threads must be >= 1";
+  if (pyramid_levels < 1 || pyramid_levels > 6) return "pyramid_levels must be in 1..6";
+  return {};
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+class StageTimer {
+ public:
+  explicit StageTimer(RegistrationResult& r) : result_(r), start_(Clock::now()) {}
+  /// Adds the time since the last lap to `stage` (stages repeated per pyramid level accumulate).
+  void lap(const char* stage) {
+    const auto now = Clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - start_).count();
+    start_ = now;
+    for (auto& entry : result_.timing_ms) {
+      if (entry.first == stage) {
+        entry.second += ms;
+        return;
+      }
+    }
+    result_.timing_ms.emplace_back(stage, ms);
+  }
+
+ private:
+  RegistrationResult& result_;
+  Clock::time_point start_;
+};
+
+/// Origin of the local frame: the target centroid rounded to 100 m, so clouds that differ by a
+/// shift of whole 100 m (UTM offsets) give identical local coordinates and identical voxel grids.
+Eigen::Vector3d local_origin(const io::PointCloud& cloud) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  std::size_t n = 0;
+  for (const auto& p : cloud.points) {
+    if (!p.allFinite()) continue;
+    sum += p;
+    ++n;
+  }
+  if (n == 0) return Eigen::Vector3d::Zero();
+  return ((sum / static_cast<double>(n)) / 100.0).array().round() * 100.0;
+}
+
+/// Finite points shifted to the local frame.
+std::vector<Eigen::Vector3d> local_points(const io::PointCloud& cloud, const Eigen::Vector3d& origin) {
+  std::vector<Eigen::Vector3d> local;
+  local.reserve(cloud.size());
+  for (const auto& p : cloud.points) {
+    if (p.allFinite()) local.push_back(p - origin);
+  }
+  return local;
+}
+
+/// Everything one pyramid level registers with: downsampled clouds in the local frame and the
+/// neighbour structures and covariances its method needs.
+struct LevelData {
+  std::vector<Eigen::Vector3d> source, target;
+  std::unique_ptr<KdTree> target_tree;
+  std::unique_ptr<VoxelMap> target_map;  // correspondences when options ask for the voxel map
+  std::vector<Eigen::Matrix3d> target_covs, source_covs;
+  std::vector<Eigen::Vector3d> target_normals;
+  std::unique_ptr<NdtMap> ndt;
+};
+
+struct LevelParams {
+  double voxel, gate, ndt_resolution;
+  int num_neighbors;
+};
+
+void prepare_level(LevelData& d, const RegistrationOptions& opt, const LevelParams& lp,
+                   std::vector<Eigen::Vector3d> source, std::vector<Eigen::Vector3d> target,
+                   const io::PointCloud& target_cloud, const Eigen::Vector3d& origin, StageTimer& timer) {
+  d.source = std::move(source);
+  d.target = std::move(target);
+  CovarianceOptions cov_opt;
+  cov_opt.num_neighbors = lp.num_neighbors;
+  cov_opt.threads = opt.threads;
+  if (opt.method == Method::NDT) {
+    // NDT models the target by cell statistics, best estimated from every target point
+    // (Magnusson 2009 builds cells from the full reference scan).
+    d.ndt = std::make_unique<NdtMap>(target_cloud.points, lp.ndt_resolution, 6, origin);
+  } else {
+    d.target_tree = std::make_unique<KdTree>(d.target);
+    if (opt.neighbor_search == NeighborSearch::VoxelMap) d.target_map = std::make_unique<VoxelMap>(d.target, lp.gate);
+  }
+  if (opt.method == Method::PointToPlane || opt.method == Method::GICP) {
+    d.target_covs = estimate_covariances(d.target, *d.target_tree, cov_opt);
+  }
+  if (opt.method == Method::PointToPlane) {
+    d.target_normals = normals_from_covariances(d.target, d.target_covs, Eigen::Vector3d::Zero(), opt.threads);
+  }
+  if (opt.method == Method::GICP) {
+    KdTree source_tree(d.source);
+    d.source_covs = estimate_covariances(d.source, source_tree, cov_opt);
+  }
+  timer.lap("preprocess");
+}
+
+template <typename Search>
+Eigen::Isometry3d optimise_with(const Search& search, const LevelData& d, const RegistrationOptions& level_opt,
+                                const Eigen::Isometry3d& T0, RegistrationResult& result, LinearSystem& final_system,
+                                const IterationCallback& on_iteration) {
+  std::vector<std::uint32_t> hints(d.source.size(), kNoMatch);
+  std::vector<std::uint32_t> matches(d.source.size(), kNoMatch);
+  const Correspondences<Search> corr{search, hints.data(), matches.data()};
+  switch (level_opt.method) {
+    case Method::PointToPoint:
+      return optimise(IcpFactor<Search>{corr}, d.source, T0, level_opt, true, result, final_system, on_iteration);
+    case Method::PointToPlane:
+      return optimise(PlaneFactor<Search>{corr, d.target_normals}, d.source, T0, level_opt, true, result,
+                      final_system, on_iteration);
+    case Method::GICP:
+      return optimise(GicpFactor<Search>{corr, d.target_covs, d.source_covs}, d.source, T0, level_opt, true, result,
+                      final_system, on_iteration);
+    case Method::NDT:
+      break;
+  }
+  return T0;
+}
+
+Eigen::Isometry3d optimise_level(const LevelData& d, const RegistrationOptions& level_opt, const Eigen::Isometry3d& T0,
+                                 RegistrationResult& result, LinearSystem& final_system,
+                                 const IterationCallback& on_iteration) {
+  if (level_opt.method == Method::NDT) {
+    return optimise(NdtFactor{*d.ndt, NdtConstants(level_opt.ndt_resolution, level_opt.ndt_outlier_ratio)},
+                    d.source, T0, level_opt, false, result, final_system, on_iteration);
+  }
+  if (d.target_map) return optimise_with(*d.target_map, d, level_opt, T0, result, final_system, on_iteration);
+  return optimise_with(*d.target_tree, d, level_opt, T0, result, final_system, on_iteration);
+}
+
+}  // namespace
+
+RegistrationResult register_clouds(const io::PointCloud& source_cloud, const io::PointCloud& target_cloud,
+                                   const Eigen::Isometry3d& init_T_target_source,
+                                   const RegistrationOptions& opt, const IterationCallback& on_iteration) {
+  if (const std::string why = opt.validate(); !why.empty()) {
+    throw std::invalid_argument("RegistrationOptions: " + why);
+  }
+  RegistrationResult result;
+  result.T_target_source = init_T_target_source;
+  StageTimer timer(result);
+
+  const Eigen::Vector3d origin = local_origin(target_cloud);
+  result.origin = origin;
+  Eigen::Isometry3d shift = Eigen::Isometry3d::Identity();
+  shift.translation() = origin;
+  const int levels = opt.voxel_size > 0.0 ? opt.pyramid_levels : 1;
+  std::vector<std::vector<Eigen::Vector3d>> source_pyramid, target_pyramid;
+  if (opt.voxel_size > 0.0) {
+    source_pyramid = voxel_pyramid(source_cloud.points, opt.voxel_size, levels, origin);
+    target_pyramid = voxel_pyramid(target_cloud.points, opt.voxel_size, levels, origin);
+  } else {
+    source_pyramid = {local_points(source_cloud, origin)};
+    target_pyramid = {local_points(target_cloud, origin)};
+  }
+  timer.lap("downsample");
+
+  // Coarse-to-fine pyramid: level l uses 2^l times the voxel, gate and NDT cell; the finest level
+  // (l = 0) is the one the options describe and the one the result reports on.
+  Eigen::Isometry3d T_local = shift.inverse() * init_T_target_source * shift;
+  LevelData level;
+  LinearSystem final_system;
+  int total_iterations = 0;
+  for (int l = levels - 1; l >= 0; --l) {
+    const double scale = std::ldexp(1.0, l);
+    // Every level keeps the full neighbourhood: halving k on the coarse levels saves 20 % of GICP's
+    // time on the HDL-32E pair but sends 2 of 5 3DMatch starts into a wrong basin.
+    const LevelParams lp{opt.voxel_size * scale, opt.max_correspondence_distance * scale, opt.ndt_resolution * scale,
+                         opt.num_neighbors};
+    level = LevelData{};
+    prepare_level(level, opt, lp, std::move(source_pyramid[l]), std::move(target_pyramid[l]), target_cloud, origin, timer);
+
+    constexpr std::size_t kMinPoints = 10;
+    if (level.source.size() < kMinPoints || level.target.size() < kMinPoints) {
+      if (l > 0) continue;  // a coarse level may empty a small cloud; the finer ones decide
+      result.termination = Termination::InsufficientPoints;
+      result.message = "need at least 10 finite points after downsampling (source " +
+                       std::to_string(level.source.size()) + ", target " + std::to_string(level.target.size()) + ")";
+      return result;
+    }
+    RegistrationOptions level_opt = opt;
+    level_opt.max_correspondence_distance = lp.gate;
+    level_opt.ndt_resolution = lp.ndt_resolution;
+    // Below the coarsest level the pose is already within the level's gate: no gate schedule.
+    if (l < levels - 1) level_opt.initial_gate_factor = 1.0;
+    T_local = optimise_level(level, level_opt, T_local, result, final_system, on_iteration);
+    total_iterations += result.iterations;
+    timer.lap("optimize");
+    if (result.termination == Termination::TooFewCorrespondences) break;
+  }
+  result.iterations = total_iterations;
+
+  // Quality, measured alike for every method at the finest level.
+  if (!level.target_tree) level.target_tree = std::make_unique<KdTree>(level.target);
+  const QualityFigures q = evaluate_alignment(level.source, *level.target_tree, T_local, opt.max_correspondence_distance,
+                                              level.target_covs, opt.num_neighbors, opt.threads);
+  result.num_inliers = q.num_inliers;
+  result.fitness = q.fitness;
+  result.inlier_rmse = q.inlier_rmse;
+  result.degeneracy_ratio = q.degeneracy_ratio;
+  result.degenerate = q.degeneracy_ratio < opt.degeneracy_threshold;
+
+  const int residual_dim = opt.method == Method::PointToPlane ? 1 : 3;
+  result.information = final_system.H;
+  const double redundancy = static_cast<double>(final_system.inliers) * residual_dim - 6.0;
+  if (opt.method != Method::NDT && redundancy > 0.0) {
+    result.sigma0 = std::sqrt(2.0 * final_system.cost / redundancy);  // cost = sum rho = 0.5 sum r^2
+  } else if (opt.method == Method::NDT && q.num_inliers > 6) {
+    result.sigma0 = q.inlier_rmse;  // NDT's score has no unit weight; use the Euclidean RMSE
+  }
+  if (!result.degenerate) {
+    Eigen::LDLT<Matrix6d> ldlt(result.information);
+    if (ldlt.info() == Eigen::Success && ldlt.isPositive()) {
+      result.covariance = result.sigma0 * result.sigma0 * ldlt.solve(Matrix6d::Identity());
+    }
+  }
+  result.T_target_source = shift * T_local * shift.inverse();
+
+  if (result.termination == Termination::Converged && result.degenerate) {
+    result.termination = Termination::Degenerate;
+  }
+  result.converged = result.termination == Termination::Converged;
+  switch (result.termination) {
+    case Termination::Converged:
+      result.message = "pose increment below rotation_eps and translation_eps";
+      break;
+    case Termination::MaxIterations:
+      result.message = "stopped after max_iterations without the increment falling below the eps";
+      break;
+    case Termination::TooFewCorrespondences:
+      result.message = "fewer than 6 correspondences within the gate: no overlap at this pose";
+      break;
+    case Termination::Degenerate:
+      result.message = "geometry leaves a direction unconstrained (degeneracy ratio " +
+                       std::to_string(result.degeneracy_ratio) + ")";
+      break;
+    case Termination::InsufficientPoints:
+      break;
+  }
+  timer.lap("evaluate");
+  return result;
+}
+
+}  // namespace georeg::registration

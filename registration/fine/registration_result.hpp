@@ -1,0 +1,58 @@
+#pragma once
+// What a pairwise registration returns (after small_gicp's RegistrationResult and Ceres' Summary):
+// the estimate with its information and covariance, whether and why it stopped, and quality
+// figures. Non-convergence is reported here, never thrown.
+
+#include "core/se3.hpp"
+
+#include <Eigen/Geometry>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace georeg::registration {
+
+enum class Termination {
+  Converged,               ///< pose increment below rotation_eps and translation_eps
+  MaxIterations,           ///< iteration budget spent before the increment became small
+  TooFewCorrespondences,   ///< fewer than 6 inlier correspondences at some iteration
+  InsufficientPoints,      ///< a cloud has too few (finite) points to start
+  Degenerate,              ///< converged numerically, but the geometry leaves a direction free
+};
+
+const char* termination_name(Termination t);
+
+struct RegistrationResult {
+  Eigen::Isometry3d T_target_source = Eigen::Isometry3d::Identity();  ///< p_target = T * p_source
+  bool converged = false;
+  int iterations = 0;
+  Termination termination = Termination::InsufficientPoints;
+  std::string message;  ///< one line a person can read: why it stopped
+
+  // Quality at the final pose, measured alike for every method: nearest target point within the
+  // final correspondence gate, for the (downsampled) source points.
+  std::size_t num_inliers = 0;
+  double fitness = 0.0;      ///< inlier fraction of source points
+  double inlier_rmse = 0.0;  ///< RMS Euclidean distance of inliers [m]
+  double final_cost = 0.0;   ///< the method's own objective at the solution (sum of rho)
+
+  /// Gauss-Newton information matrix J^T W J at the solution, tangent [rotation, translation],
+  /// about a right perturbation T * exp(delta), in the local registration frame centred on `origin`.
+  Matrix6d information = Matrix6d::Zero();
+  /// sigma0^2 * information^-1 (a posteriori), zero when degenerate.
+  Matrix6d covariance = Matrix6d::Zero();
+  double sigma0 = 0.0;  ///< a posteriori unit-weight standard deviation sqrt(cost / (n - 6))
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();  ///< local frame origin in input coordinates [m]
+
+  /// Geometric stability (Gelfand et al. 2003): lambda_min / lambda_max of the point-to-plane
+  /// constraint matrix with rotations scaled by the cloud radius. Near 0: a free direction.
+  double degeneracy_ratio = 0.0;
+  bool degenerate = false;
+
+  std::vector<std::pair<std::string, double>> timing_ms;  ///< per stage, in run order
+
+  std::string brief_report() const;
+};
+
+}  // namespace georeg::registration

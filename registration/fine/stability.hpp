@@ -1,0 +1,33 @@
+#pragma once
+// Quality of an alignment, measured the same way for every method: inliers = source points whose
+// nearest target point lies within the gate; fitness = inlier fraction; RMSE of those distances.
+// Geometric stability after Gelfand, Ikemoto, Rusinkiewicz & Levoy 2003 ("Geometrically stable
+// sampling for the ICP algorithm", sec. 3): the 6x6 matrix sum g g^T with g = [(p x n) / L; n]
+// over inlier pairs (L = RMS radius of the points, so rotation and translation are commensurate);
+// the ratio of its smallest to largest eigenvalue tends to 0 when a motion slides freely
+// (a plane, a corridor, a cylinder).
+
+#include "registration/search/kdtree.hpp"
+
+#include <Eigen/Geometry>
+
+#include <vector>
+
+namespace georeg::registration {
+
+struct QualityFigures {
+  std::size_t num_inliers = 0;
+  double fitness = 0.0;
+  double inlier_rmse = 0.0;  ///< [m]
+  double degeneracy_ratio = 0.0;
+};
+
+/// Normals of the matched target points come from `target_covs` (smallest eigenvector) when given,
+/// else from `num_neighbors` neighbours; at most ~2000 evenly strided inliers are used, which is
+/// plenty for the eigenvalue ratio.
+QualityFigures evaluate_alignment(const std::vector<Eigen::Vector3d>& source, const KdTree& target,
+                                  const Eigen::Isometry3d& T_target_source, double max_distance,
+                                  const std::vector<Eigen::Matrix3d>& target_covs, int num_neighbors,
+                                  int threads);
+
+}  // namespace georeg::registration

@@ -1,0 +1,400 @@
+#include "registration/targets/sphere_target.hpp"
+
+#include "registration/preprocess/covariance.hpp"
+#include "registration/search/kdtree.hpp"
+#include "registration/search/voxel_hash.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <stdexcept>
+
+namespace georeg::registration {
+
+namespace {
+
+bool positive(double v) { return v > 0.0 && std::isfinite(v); }
+
+/// Items (points or votes) bucketed by voxel: a counting sort, so a cell's items are one
+/// contiguous, index-ordered range (deterministic iteration).
+struct CellGrid {
+  double cell = 1.0;
+  VoxelHash hash;
+  std::vector<VoxelKey> keys;          // dense cell index -> key
+  std::vector<std::uint32_t> start;    // dense cell index -> first item in `items` (size cells + 1)
+  std::vector<std::uint32_t> items;    // item indices, cell by cell
+
+  CellGrid(const std::vector<Eigen::Vector3d>& pts, double cell_m) : cell(cell_m), hash(pts.size() / 4 + 16) {
+    const double inv = 1.0 / cell;
+    std::vector<std::uint32_t> of(pts.size());
+    std::vector<std::uint32_t> count;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      bool inserted = false;
+      const VoxelKey k = voxel_key(pts[i], inv);
+      of[i] = hash.insert(k, inserted);
+      if (inserted) keys.push_back(k), count.push_back(0);
+      ++count[of[i]];
+    }
+    start.assign(keys.size() + 1, 0);
+    for (std::size_t c = 0; c < keys.size(); ++c) start[c + 1] = start[c] + count[c];
+    items.resize(pts.size());
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < pts.size(); ++i) items[fill[of[i]]++] = static_cast<std::uint32_t>(i);
+  }
+
+  std::uint32_t size_of(std::uint32_t c) const { return start[c + 1] - start[c]; }
+
+  /// Calls visit(dense cell) for every occupied cell within `reach` cells of `key` (a cube).
+  template <typename Visit>
+  void around(const VoxelKey& key, int reach, const Visit& visit) const {
+    for (int dx = -reach; dx <= reach; ++dx)
+      for (int dy = -reach; dy <= reach; ++dy)
+        for (int dz = -reach; dz <= reach; ++dz) {
+          const std::uint32_t c = hash.find({key.x + dx, key.y + dy, key.z + dz});
+          if (c != VoxelHash::kNone) visit(c);
+        }
+  }
+
+  /// Indices of the items within `radius` of `q` (exact distance test), in cell order.
+  void within(const std::vector<Eigen::Vector3d>& pts, const Eigen::Vector3d& q, double radius,
+              std::vector<std::size_t>& out) const {
+    out.clear();
+    const int reach = static_cast<int>(std::ceil(radius / cell));
+    const double r2 = radius * radius;
+    around(voxel_key(q, 1.0 / cell), reach, [&](std::uint32_t c) {
+      for (std::uint32_t j = start[c]; j < start[c + 1]; ++j)
+        if ((pts[items[j]] - q).squaredNorm() <= r2) out.push_back(items[j]);
+    });
+  }
+};
+
+/// Schnabel et al. 2007, sec. 4.2: sphere from two points with normals. The centre is the midpoint
+/// of the shortest segment between the normal lines p1 + t n1 and p2 + s n2; false if the lines are
+/// (nearly) parallel.
+bool sphere_from_two_normals(const Eigen::Vector3d& p1, const Eigen::Vector3d& n1, const Eigen::Vector3d& p2,
+                             const Eigen::Vector3d& n2, Eigen::Vector3d& centre, double& radius, double& gap) {
+  const Eigen::Vector3d w = p1 - p2;
+  const double b = n1.dot(n2), d = n1.dot(w), e = n2.dot(w);
+  const double den = 1.0 - b * b;
+  if (den < 1e-4) return false;
+  const double t = (b * e - d) / den, s = (e - b * d) / den;
+  const Eigen::Vector3d q1 = p1 + t * n1, q2 = p2 + s * n2;
+  centre = 0.5 * (q1 + q2);
+  gap = (q1 - q2).norm();
+  radius = 0.5 * ((p1 - centre).norm() + (p2 - centre).norm());
+  return true;
+}
+
+/// splitmix64 (Steele et al. 2014): decorrelates the per-candidate RANSAC seeds.
+std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+enum class Verdict { Accepted, TooFewPoints, NotConverged, RadiusMisfit, Rms, Coverage, Surroundings };
+
+}  // namespace
+
+std::string SphereFitOptions::validate() const {
+  if (!positive(radius_m)) return "radius_m must be > 0 [m]";
+  if (!positive(inlier_band_m)) return "inlier_band_m must be > 0 [m]";
+  if (max_iterations < 1) return "max_iterations must be >= 1";
+  if (!positive(convergence_m)) return "convergence_m must be > 0 [m]";
+  return {};
+}
+
+std::string SphereDetectionOptions::validate() const {
+  if (const std::string why = fit.validate(); !why.empty()) return "fit." + why;
+  if (!viewpoint.allFinite()) return "viewpoint must be finite";
+  if (normal_neighbors < 5) return "normal_neighbors must be >= 5";
+  if (!(vote_cell_m >= 0.0) || !std::isfinite(vote_cell_m)) return "vote_cell_m must be >= 0 [m]";
+  if (!(min_vote_ratio > 0.0 && min_vote_ratio <= 1.0)) return "min_vote_ratio must be in (0, 1]";
+  if (ransac_iterations < 1) return "ransac_iterations must be >= 1";
+  if (!positive(ransac_radius_tolerance_m)) return "ransac_radius_tolerance_m must be > 0 [m]";
+  if (min_points < 5) return "min_points must be >= 5";
+  if (!positive(max_rms_m)) return "max_rms_m must be > 0 [m]";
+  if (!positive(max_radius_misfit_m)) return "max_radius_misfit_m must be > 0 [m]";
+  if (!(min_coverage >= 0.0 && min_coverage <= 1.0)) return "min_coverage must be in [0, 1]";
+  if (!(max_front_shell_ratio >= 0.0 && max_front_shell_ratio <= 1.0)) return "max_front_shell_ratio must be in [0, 1]";
+  if (max_candidates < 1) return "max_candidates must be >= 1";
+  if (threads < 1) return "threads must be >= 1";
+  return {};
+}
+
+SphereFit fit_sphere(const std::vector<Eigen::Vector3d>& points, const std::vector<std::size_t>& indices,
+                     const Eigen::Vector3d& initial_centre, const SphereFitOptions& options) {
+  if (const std::string why = options.validate(); !why.empty()) {
+    throw std::invalid_argument("SphereFitOptions." + why);
+  }
+  // Unknowns [cx, cy, cz(, R)], relative to the initial centre so sums stay exact at UTM scale.
+  const int u = options.estimate_radius ? 4 : 3;
+  const double band = options.inlier_band_m;
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  double R = options.radius_m;
+  SphereFit fit;
+  fit.termination = "max_iterations";
+
+  Eigen::Matrix4d N;
+  Eigen::Vector4d g;
+  double ss = 0.0;
+  // Normal equations of the current inlier set (Franaszek et al. 2009, eq. 7: J_i = [-(p_i - c)^T / |p_i - c|, -1]).
+  auto normal_equations = [&]() {
+    N.setZero();
+    g.setZero();
+    ss = 0.0;
+    fit.inliers.clear();
+    for (const std::size_t i : indices) {
+      const Eigen::Vector3d v = points[i] - initial_centre - c;
+      const double dist = v.norm();
+      const double r = dist - R;
+      if (std::abs(r) > band || dist < 1e-12) continue;
+      Eigen::Vector4d J;
+      J << -v / dist, -1.0;
+      N.topLeftCorner(u, u) += J.head(u) * J.head(u).transpose();
+      g.head(u) += J.head(u) * r;
+      ss += r * r;
+      fit.inliers.push_back(i);
+    }
+  };
+
+  for (fit.iterations = 0; fit.iterations < options.max_iterations;) {
+    normal_equations();
+    if (fit.inliers.size() < static_cast<std::size_t>(u + 1)) {
+      fit.termination = "too_few_points";
+      break;
+    }
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu(N.topLeftCorner(u, u));
+    if (lu.rank() < u) {
+      fit.termination = "singular";
+      break;
+    }
+    const Eigen::VectorXd step = -lu.solve(g.head(u));
+    c += step.head<3>();
+    if (options.estimate_radius) R += step(3);
+    ++fit.iterations;
+    if (step.head<3>().norm() < options.convergence_m && (u == 3 || std::abs(step(3)) < options.convergence_m)) {
+      fit.converged = true;
+      fit.termination = "converged";
+      break;
+    }
+  }
+  // Final inlier set and precision at the solution (sigma0^2 N^-1).
+  if (fit.termination != "too_few_points" && fit.termination != "singular") normal_equations();
+  const std::size_t n = fit.inliers.size();
+  fit.centre = initial_centre + c;
+  fit.radius_m = R;
+  if (n <= static_cast<std::size_t>(u)) {
+    fit.converged = false;
+    if (fit.termination != "singular") fit.termination = "too_few_points";
+    return fit;
+  }
+  const double sigma0_sq = ss / static_cast<double>(n - u);
+  fit.sigma0_m = std::sqrt(sigma0_sq);
+  fit.rms_m = std::sqrt(ss / static_cast<double>(n));
+  const Eigen::MatrixXd Ninv = N.topLeftCorner(u, u).inverse();
+  fit.covariance = sigma0_sq * Ninv.topLeftCorner<3, 3>();
+  if (options.estimate_radius) fit.radius_sigma_m = std::sqrt(sigma0_sq * Ninv(3, 3));
+
+  // Coverage: spread of the inliers' directions across the plane normal to their mean direction.
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const std::size_t i : fit.inliers) mean += (points[i] - fit.centre).normalized();
+  if (mean.norm() > 1e-12) {
+    const Eigen::Vector3d m = mean.normalized();
+    Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+    for (const std::size_t i : fit.inliers) {
+      const Eigen::Vector3d d = (points[i] - fit.centre).normalized();
+      const Eigen::Vector3d t = d - d.dot(m) * m;
+      S += t * t.transpose();
+    }
+    S /= static_cast<double>(n);
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+    eig.computeDirect(S, Eigen::EigenvaluesOnly);
+    fit.coverage = std::min(1.0, 2.0 * std::sqrt(std::max(0.0, eig.eigenvalues()(1))));
+  }
+  return fit;
+}
+
+SphereDetectionResult detect_spheres(const io::PointCloud& cloud, const SphereDetectionOptions& options) {
+  if (const std::string why = options.validate(); !why.empty()) {
+    throw std::invalid_argument("SphereDetectionOptions." + why);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  SphereDetectionResult result;
+  const std::size_t n = cloud.size();
+  if (n < options.min_points) return result;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!cloud.points[i].allFinite()) {
+      throw std::invalid_argument("detect_spheres: point " + std::to_string(i) + " is not finite");
+    }
+  }
+  const double R = options.fit.radius_m;
+  const double cell = options.vote_cell_m > 0.0 ? options.vote_cell_m : R / 3.0;
+
+  // Work relative to the first point: keeps 1e-9 m resolution at UTM coordinates.
+  const Eigen::Vector3d origin = cloud.points.front();
+  std::vector<Eigen::Vector3d> pts(n);
+  for (std::size_t i = 0; i < n; ++i) pts[i] = cloud.points[i] - origin;
+
+  const KdTree tree(pts);
+  CovarianceOptions co;
+  co.num_neighbors = options.normal_neighbors;
+  co.threads = options.threads;
+  const std::vector<Eigen::Vector3d> normals =
+      normals_from_covariances(pts, estimate_covariances(pts, tree, co), options.viewpoint - origin, options.threads);
+
+  // 1. Hough votes c = p - R n (normals face the scanner, the centre lies behind the surface).
+  std::vector<Eigen::Vector3d> votes(n);
+  for (std::size_t i = 0; i < n; ++i) votes[i] = pts[i] - R * normals[i];
+  const CellGrid vote_grid(votes, cell), point_grid(pts, cell);
+  const std::size_t cells = vote_grid.keys.size();
+  std::vector<std::uint32_t> block(cells, 0);  // votes in the 3x3x3 cells around each cell
+  for (std::uint32_t c = 0; c < cells; ++c)
+    vote_grid.around(vote_grid.keys[c], 1, [&](std::uint32_t o) { block[c] += vote_grid.size_of(o); });
+
+  struct Candidate {
+    std::uint32_t cell;
+    std::uint32_t votes;
+    Eigen::Vector3d seed;
+  };
+  std::vector<Candidate> candidates;
+  const auto min_block = static_cast<std::uint32_t>(std::max<std::size_t>(5, options.min_points / 2));
+  const int reach = static_cast<int>(std::ceil((R + 2.0 * cell) / cell));
+  const double reach2 = std::pow(R + 2.0 * cell, 2);
+  for (std::uint32_t c = 0; c < cells; ++c) {
+    if (block[c] < min_block) continue;
+    // A local maximum of the block count (ties to the lower cell index).
+    bool is_max = true;
+    vote_grid.around(vote_grid.keys[c], 1, [&](std::uint32_t o) {
+      if (block[o] > block[c] || (block[o] == block[c] && o < c)) is_max = false;
+    });
+    if (!is_max) continue;
+    Eigen::Vector3d seed = Eigen::Vector3d::Zero();
+    vote_grid.around(vote_grid.keys[c], 1, [&](std::uint32_t o) {
+      for (std::uint32_t j = vote_grid.start[o]; j < vote_grid.start[o + 1]; ++j) seed += votes[vote_grid.items[j]];
+    });
+    seed /= static_cast<double>(block[c]);
+    // Density-free concentration test: a sphere's votes are most of the points within R of its
+    // centre; a plane's votes near any cell are a small share of the plane points there.
+    std::size_t near = 0;
+    const VoxelKey sk = voxel_key(seed, 1.0 / cell);
+    point_grid.around(sk, reach, [&](std::uint32_t o) {
+      const VoxelKey& k = point_grid.keys[o];
+      const Eigen::Vector3d mid((k.x + 0.5) * cell, (k.y + 0.5) * cell, (k.z + 0.5) * cell);
+      if ((mid - seed).squaredNorm() <= reach2) near += point_grid.size_of(o);
+    });
+    if (near == 0 || static_cast<double>(block[c]) < options.min_vote_ratio * static_cast<double>(near)) continue;
+    candidates.push_back({c, block[c], seed});
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.votes > b.votes; });
+  if (candidates.size() > options.max_candidates) candidates.resize(options.max_candidates);
+  result.candidates = candidates.size();
+
+  // 2 + 3. RANSAC and least squares per candidate, in parallel; each candidate owns its engine.
+  std::vector<SphereFit> fits(candidates.size());
+  std::vector<Verdict> verdicts(candidates.size(), Verdict::TooFewPoints);
+  SphereFitOptions free_radius = options.fit;
+  free_radius.estimate_radius = true;
+  const double band = options.fit.inlier_band_m;
+#pragma omp parallel num_threads(options.threads)
+  {
+    std::vector<std::size_t> hood;
+    std::vector<std::uint32_t> voters;
+#pragma omp for schedule(dynamic, 4)
+    for (std::ptrdiff_t j = 0; j < static_cast<std::ptrdiff_t>(candidates.size()); ++j) {
+      const Candidate& cand = candidates[static_cast<std::size_t>(j)];
+      point_grid.within(pts, cand.seed, std::max(R + 2.0 * cell + band, 1.5 * R + cell), hood);  // + the front shell
+      voters.clear();
+      vote_grid.around(vote_grid.keys[cand.cell], 1, [&](std::uint32_t o) {
+        for (std::uint32_t k = vote_grid.start[o]; k < vote_grid.start[o + 1]; ++k) voters.push_back(vote_grid.items[k]);
+      });
+      auto score = [&](const Eigen::Vector3d& centre) {
+        std::size_t s = 0;
+        for (const std::size_t i : hood) s += std::abs((pts[i] - centre).norm() - R) <= band;
+        return s;
+      };
+      Eigen::Vector3d best = cand.seed;
+      std::size_t best_score = score(best);
+      std::mt19937_64 rng(mix_seed(options.seed, static_cast<std::uint64_t>(j)));
+      std::uniform_int_distribution<std::size_t> pick(0, voters.size() - 1);
+      for (int it = 0; it < options.ransac_iterations && voters.size() >= 2; ++it) {
+        const std::size_t a = voters[pick(rng)], b = voters[pick(rng)];
+        if (a == b) continue;
+        Eigen::Vector3d centre;
+        double radius = 0.0, gap = 0.0;
+        if (!sphere_from_two_normals(pts[a], normals[a], pts[b], normals[b], centre, radius, gap)) continue;
+        if (std::abs(radius - R) > options.ransac_radius_tolerance_m || gap > options.ransac_radius_tolerance_m) continue;
+        const std::size_t s = score(centre);
+        if (s > best_score) best_score = s, best = centre;
+      }
+      SphereFit fit = fit_sphere(pts, hood, best, options.fit);
+      Verdict v = Verdict::Accepted;
+      if (fit.inliers.size() < options.min_points) {
+        v = Verdict::TooFewPoints;
+      } else if (!fit.converged) {
+        v = Verdict::NotConverged;
+      } else {
+        // Radius misfit: the free-radius estimate on the same neighbourhood must agree with R.
+        const SphereFit loose = options.fit.estimate_radius ? fit : fit_sphere(pts, hood, fit.centre, free_radius);
+        const double tol = options.max_radius_misfit_m;
+        if (!loose.converged || std::abs(loose.radius_m - R) > tol || loose.radius_sigma_m > 0.5 * tol) {
+          v = Verdict::RadiusMisfit;
+        } else if (fit.rms_m > options.max_rms_m) {
+          v = Verdict::Rms;
+        } else if (fit.coverage < options.min_coverage) {
+          v = Verdict::Coverage;
+        } else {
+          const Eigen::Vector3d w = options.viewpoint - origin - fit.centre;
+          std::size_t front = 0;
+          for (const std::size_t i : hood) {
+            const Eigen::Vector3d d = pts[i] - fit.centre;
+            const double dist = d.norm();
+            front += dist > R + band && dist < 1.5 * R && d.dot(w) > 0.0;
+          }
+          if (static_cast<double>(front) > options.max_front_shell_ratio * static_cast<double>(fit.inliers.size()))
+            v = Verdict::Surroundings;
+        }
+      }
+      verdicts[static_cast<std::size_t>(j)] = v;
+      fits[static_cast<std::size_t>(j)] = std::move(fit);
+    }
+  }
+
+  // Serial tally and duplicate removal: strongest first (inlier count, then candidate order).
+  std::vector<std::size_t> order;
+  for (std::size_t j = 0; j < candidates.size(); ++j) {
+    switch (verdicts[j]) {
+      case Verdict::Accepted: order.push_back(j); break;
+      case Verdict::TooFewPoints: ++result.rejected.too_few_points; break;
+      case Verdict::NotConverged: ++result.rejected.not_converged; break;
+      case Verdict::RadiusMisfit: ++result.rejected.radius_misfit; break;
+      case Verdict::Rms: ++result.rejected.rms; break;
+      case Verdict::Coverage: ++result.rejected.coverage; break;
+      case Verdict::Surroundings: ++result.rejected.surroundings; break;
+    }
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return fits[a].inliers.size() > fits[b].inliers.size(); });
+  for (const std::size_t j : order) {
+    const bool duplicate = std::any_of(result.spheres.begin(), result.spheres.end(), [&](const SphereFit& s) {
+      return (s.centre - origin - fits[j].centre).norm() < R;
+    });
+    if (duplicate) {
+      ++result.rejected.duplicate;
+      continue;
+    }
+    fits[j].centre += origin;
+    result.spheres.push_back(std::move(fits[j]));
+  }
+  result.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace georeg::registration
