@@ -8,6 +8,7 @@
 // lever arm / boresight belongs to `georeg georef`.
 
 #include "apps/commands.hpp"
+#include "core/options.hpp"
 
 #include "io/error.hpp"
 #include "io/point_cloud_io.hpp"
@@ -144,7 +145,7 @@ int run_odometry(const OdometryArgs& a) {
   opt.registration.threads = a.threads;
   opt.min_range = a.min_range;
   opt.max_range = a.max_range;
-  if (const std::string why = opt.validate(); !why.empty()) throw std::invalid_argument("options: " + why);
+  validate_as("options", opt);
 
   const std::vector<std::string> files = scan_files(a.scans);
   const std::vector<double> t = scan_times(a, files.size());

@@ -1,5 +1,6 @@
 #include "apps/commands.hpp"
 
+#include "core/options.hpp"
 #include "io/error.hpp"
 #include "io/matrix_text.hpp"
 #include "io/point_cloud_io.hpp"
@@ -106,9 +107,7 @@ int run_register(RegisterArgs& a) {
   } else {
     throw std::invalid_argument("--optimizer: unknown optimizer '" + a.optimizer + "' (expected gn or lm)");
   }
-  if (const std::string why = a.options.validate(); !why.empty()) {
-    throw std::invalid_argument("options: " + why);
-  }
+  validate_as("options", a.options);
   if (a.coarse != "none" && a.coarse != "fpfh" && a.coarse != "targets") {
     throw std::invalid_argument("--coarse: unknown method '" + a.coarse + "' (expected fpfh, targets or none)");
   }
@@ -122,9 +121,7 @@ int run_register(RegisterArgs& a) {
       throw std::invalid_argument("--target-matching: unknown '" + a.target_matching + "' (expected id or geometry)");
     }
     if (!(a.target_sigma > 0.0)) throw std::invalid_argument("--target-sigma: must be > 0 [m]");
-    if (const std::string why = a.target_options.validate(); !why.empty()) {
-      throw std::invalid_argument("target options: " + why);
-    }
+    validate_as("target options", a.target_options);
   } else if (!a.source_targets.empty() || !a.target_targets.empty()) {
     throw std::invalid_argument("--source-targets / --target-targets need --coarse targets");
   }
@@ -140,9 +137,7 @@ int run_register(RegisterArgs& a) {
     if (a.coarse_noise > 0.0) coarse_options.solver.noise_bound = a.coarse_noise;
     coarse_options.solver.seed = a.seed;
     coarse_options.threads = a.options.threads;
-    if (const std::string why = coarse_options.validate(); !why.empty()) {
-      throw std::invalid_argument("coarse options: " + why);
-    }
+    validate_as("coarse options", coarse_options);
   }
 
   const Eigen::Isometry3d init = a.init.empty() ? Eigen::Isometry3d::Identity() : io::read_transform_text(a.init);

@@ -1,5 +1,6 @@
 #include "registration/coarse/coarse_registration.hpp"
 
+#include "core/options.hpp"
 #include "registration/search/kdtree.hpp"
 #include "registration/preprocess/preprocess.hpp"
 
@@ -19,18 +20,17 @@ CoarseOptions CoarseOptions::for_voxel(double voxel) {
   return o;
 }
 
-std::string CoarseOptions::validate() const {
-  if (!(voxel_size > 0.0) || !std::isfinite(voxel_size)) return "voxel_size must be finite and > 0 [m]";
-  if (!(normal_radius > 0.0) || !std::isfinite(normal_radius)) return "normal_radius must be finite and > 0 [m]";
-  if (normal_max_neighbors < 3) return "normal_max_neighbors must be >= 3";
-  if (!(feature_radius > 0.0) || !std::isfinite(feature_radius)) return "feature_radius must be finite and > 0 [m]";
-  if (feature_max_neighbors < 2) return "feature_max_neighbors must be >= 2";
-  if (!source_viewpoint.allFinite() || !target_viewpoint.allFinite()) return "viewpoints must be finite";
-  if (max_correspondences < 3) return "max_correspondences must be >= 3";
-  if (threads < 1) return "threads must be >= 1";
-  if (std::string why = matching.validate(); !why.empty()) return "matching." + why;
-  if (std::string why = solver.validate(); !why.empty()) return "solver." + why;
-  return {};
+void CoarseOptions::validate() const {
+  if (!(voxel_size > 0.0) || !std::isfinite(voxel_size)) throw std::invalid_argument("voxel_size must be finite and > 0 [m]");
+  if (!(normal_radius > 0.0) || !std::isfinite(normal_radius)) throw std::invalid_argument("normal_radius must be finite and > 0 [m]");
+  if (normal_max_neighbors < 3) throw std::invalid_argument("normal_max_neighbors must be >= 3");
+  if (!(feature_radius > 0.0) || !std::isfinite(feature_radius)) throw std::invalid_argument("feature_radius must be finite and > 0 [m]");
+  if (feature_max_neighbors < 2) throw std::invalid_argument("feature_max_neighbors must be >= 2");
+  if (!source_viewpoint.allFinite() || !target_viewpoint.allFinite()) throw std::invalid_argument("viewpoints must be finite");
+  if (max_correspondences < 3) throw std::invalid_argument("max_correspondences must be >= 3");
+  if (threads < 1) throw std::invalid_argument("threads must be >= 1");
+  validate_as("matching", matching);
+  validate_as("solver", solver);
 }
 
 namespace {
@@ -90,9 +90,7 @@ Keypoints describe(const io::PointCloud& cloud, const Eigen::Vector3d& origin, c
 }  // namespace
 
 CoarseResult coarse_register(const io::PointCloud& source, const io::PointCloud& target, const CoarseOptions& options) {
-  if (const std::string why = options.validate(); !why.empty()) {
-    throw std::invalid_argument("CoarseOptions." + why);
-  }
+  validate_as("CoarseOptions", options);
   const auto start = std::chrono::steady_clock::now();
   CoarseResult res;
   res.method = "fpfh";

@@ -35,7 +35,7 @@ struct CoarseOptions {
   /// Defaults scaled to a keypoint grid: radii 2 and 5 voxels, noise bound 1 voxel.
   static CoarseOptions for_voxel(double voxel);
 
-  std::string validate() const;  ///< empty if valid, else the bad field and why
+  void validate() const;  ///< throws std::invalid_argument naming the bad field
 };
 
 /// T_target_source from `source` and `target` in any relative pose. Throws std::invalid_argument for

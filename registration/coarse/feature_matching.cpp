@@ -1,5 +1,6 @@
 #include "registration/coarse/feature_matching.hpp"
 
+#include "core/options.hpp"
 #include "registration/coarse/multiversion.hpp"
 
 #include <omp.h>
@@ -12,10 +13,9 @@
 
 namespace georeg::registration {
 
-std::string MatchingOptions::validate() const {
-  if (!(ratio > 0.0 && ratio <= 1.0)) return "ratio must lie in (0, 1]";
-  if (threads < 1) return "threads must be >= 1";
-  return {};
+void MatchingOptions::validate() const {
+  if (!(ratio > 0.0 && ratio <= 1.0)) throw std::invalid_argument("ratio must lie in (0, 1]");
+  if (threads < 1) throw std::invalid_argument("threads must be >= 1");
 }
 
 namespace {
@@ -127,9 +127,7 @@ std::vector<std::uint32_t> non_empty(const std::vector<FpfhDescriptor>& d) {
 std::vector<FeatureCorrespondence> match_features(const std::vector<FpfhDescriptor>& source,
                                                   const std::vector<FpfhDescriptor>& target,
                                                   const MatchingOptions& options) {
-  if (const std::string why = options.validate(); !why.empty()) {
-    throw std::invalid_argument("MatchingOptions." + why);
-  }
+  validate_as("MatchingOptions", options);
   const std::vector<std::uint32_t> src = non_empty(source), tgt = non_empty(target);
   std::vector<FeatureCorrespondence> out;
   if (src.empty() || tgt.empty()) return out;

@@ -29,7 +29,7 @@ struct MatchingOptions {
   bool mutual = true;   ///< keep only mutual nearest neighbours
   double ratio = 1.0;   ///< Lowe ratio on distances (nearest / second), in (0, 1]; 1 = off
   int threads = 1;
-  std::string validate() const;
+  void validate() const;  ///< throws std::invalid_argument naming the bad field
 };
 
 /// Matches source descriptors to target descriptors. All-zero descriptors (no neighbourhood, see

@@ -1,5 +1,6 @@
 #include "registration/coarse/fpfh.hpp"
 
+#include "core/options.hpp"
 #include "registration/preprocess/covariance.hpp"
 #include "registration/coarse/multiversion.hpp"
 
@@ -12,19 +13,17 @@
 
 namespace georeg::registration {
 
-std::string NormalOptions::validate() const {
-  if (!(radius > 0.0) || !std::isfinite(radius)) return "radius must be finite and > 0 [m]";
-  if (max_neighbors < 3) return "max_neighbors must be >= 3";
-  if (!viewpoint.allFinite()) return "viewpoint must be finite";
-  if (threads < 1) return "threads must be >= 1";
-  return {};
+void NormalOptions::validate() const {
+  if (!(radius > 0.0) || !std::isfinite(radius)) throw std::invalid_argument("radius must be finite and > 0 [m]");
+  if (max_neighbors < 3) throw std::invalid_argument("max_neighbors must be >= 3");
+  if (!viewpoint.allFinite()) throw std::invalid_argument("viewpoint must be finite");
+  if (threads < 1) throw std::invalid_argument("threads must be >= 1");
 }
 
-std::string FpfhOptions::validate() const {
-  if (!(radius > 0.0) || !std::isfinite(radius)) return "radius must be finite and > 0 [m]";
-  if (max_neighbors < 2) return "max_neighbors must be >= 2";
-  if (threads < 1) return "threads must be >= 1";
-  return {};
+void FpfhOptions::validate() const {
+  if (!(radius > 0.0) || !std::isfinite(radius)) throw std::invalid_argument("radius must be finite and > 0 [m]");
+  if (max_neighbors < 2) throw std::invalid_argument("max_neighbors must be >= 2");
+  if (threads < 1) throw std::invalid_argument("threads must be >= 1");
 }
 
 bool is_empty_descriptor(const FpfhDescriptor& d) {
@@ -32,9 +31,7 @@ bool is_empty_descriptor(const FpfhDescriptor& d) {
 }
 
 std::vector<Eigen::Vector3d> estimate_normals(const KdTree& tree, const NormalOptions& options) {
-  if (const std::string why = options.validate(); !why.empty()) {
-    throw std::invalid_argument("NormalOptions." + why);
-  }
+  validate_as("NormalOptions", options);
   const std::vector<Eigen::Vector3d>& points = tree.points();
   const long n = static_cast<long>(points.size());
   const std::size_t k = static_cast<std::size_t>(options.max_neighbors);
@@ -148,9 +145,7 @@ void pair_feature_bins(float n0x, float n0y, float n0z, std::size_t m, Neighbour
 
 std::vector<FpfhDescriptor> compute_fpfh(const KdTree& tree, const std::vector<Eigen::Vector3d>& normals,
                                          const FpfhOptions& options) {
-  if (const std::string why = options.validate(); !why.empty()) {
-    throw std::invalid_argument("FpfhOptions." + why);
-  }
+  validate_as("FpfhOptions", options);
   const std::vector<Eigen::Vector3d>& points = tree.points();
   if (normals.size() != points.size()) {
     throw std::invalid_argument("compute_fpfh: " + std::to_string(normals.size()) + " normals for " +

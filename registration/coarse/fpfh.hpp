@@ -44,7 +44,7 @@ struct NormalOptions {
   int max_neighbors = 30;     ///< at most this many nearest within the radius (>= 3)
   Eigen::Vector3d viewpoint = Eigen::Vector3d::Zero();  ///< normals face this point [m, cloud frame]
   int threads = 1;
-  std::string validate() const;  ///< empty if valid, else the bad field and why
+  void validate() const;  ///< throws std::invalid_argument naming the bad field
 };
 
 /// Which FPFH: the paper's, or one of the two libraries' readings of it (all share the pair
@@ -62,7 +62,7 @@ struct FpfhOptions {
   int max_neighbors = 100;    ///< at most this many nearest within the radius (>= 2)
   FpfhConvention convention = FpfhConvention::Paper;
   int threads = 1;
-  std::string validate() const;
+  void validate() const;  ///< throws std::invalid_argument naming the bad field
 };
 
 /// Unit normals of `points` (indexed as the tree's points) from the covariance of their radius

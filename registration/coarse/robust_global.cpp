@@ -1,5 +1,6 @@
 #include "registration/coarse/robust_global.hpp"
 
+#include "core/options.hpp"
 #include "registration/coarse/gnc_tls.hpp"
 #include "registration/coarse/max_clique.hpp"
 #include "registration/coarse/ransac.hpp"
@@ -29,20 +30,19 @@ const char* coarse_solver_name(CoarseSolver s) {
   return "unknown";
 }
 
-std::string RobustSolverOptions::validate() const {
-  if (!(noise_bound > 0.0) || !std::isfinite(noise_bound)) return "noise_bound must be finite and > 0 [m]";
-  if (min_inliers < 3) return "min_inliers must be >= 3";
-  if (!(min_inlier_ratio >= 0.0 && min_inlier_ratio <= 1.0)) return "min_inlier_ratio must lie in [0, 1]";
-  if (clique_max_branch_nodes < 1) return "clique_max_branch_nodes must be >= 1";
-  if (clique_max_correspondences < 3) return "clique_max_correspondences must be >= 3";
-  if (!(gnc_factor > 1.0)) return "gnc_factor must be > 1";
-  if (gnc_max_iterations < 1) return "gnc_max_iterations must be >= 1";
-  if (max_rotation_measurements < 3) return "max_rotation_measurements must be >= 3";
-  if (ransac_max_iterations < 1) return "ransac_max_iterations must be >= 1";
-  if (!(ransac_confidence > 0.0 && ransac_confidence < 1.0)) return "ransac_confidence must lie in (0, 1)";
-  if (!(ransac_edge_similarity >= 0.0 && ransac_edge_similarity < 1.0)) return "ransac_edge_similarity must lie in [0, 1)";
-  if (threads < 1) return "threads must be >= 1";
-  return {};
+void RobustSolverOptions::validate() const {
+  if (!(noise_bound > 0.0) || !std::isfinite(noise_bound)) throw std::invalid_argument("noise_bound must be finite and > 0 [m]");
+  if (min_inliers < 3) throw std::invalid_argument("min_inliers must be >= 3");
+  if (!(min_inlier_ratio >= 0.0 && min_inlier_ratio <= 1.0)) throw std::invalid_argument("min_inlier_ratio must lie in [0, 1]");
+  if (clique_max_branch_nodes < 1) throw std::invalid_argument("clique_max_branch_nodes must be >= 1");
+  if (clique_max_correspondences < 3) throw std::invalid_argument("clique_max_correspondences must be >= 3");
+  if (!(gnc_factor > 1.0)) throw std::invalid_argument("gnc_factor must be > 1");
+  if (gnc_max_iterations < 1) throw std::invalid_argument("gnc_max_iterations must be >= 1");
+  if (max_rotation_measurements < 3) throw std::invalid_argument("max_rotation_measurements must be >= 3");
+  if (ransac_max_iterations < 1) throw std::invalid_argument("ransac_max_iterations must be >= 1");
+  if (!(ransac_confidence > 0.0 && ransac_confidence < 1.0)) throw std::invalid_argument("ransac_confidence must lie in (0, 1)");
+  if (!(ransac_edge_similarity >= 0.0 && ransac_edge_similarity < 1.0)) throw std::invalid_argument("ransac_edge_similarity must lie in [0, 1)");
+  if (threads < 1) throw std::invalid_argument("threads must be >= 1");
 }
 
 std::string CoarseResult::brief_report() const {
@@ -217,9 +217,7 @@ void finalize_coarse_result(const std::vector<Eigen::Vector3d>& a, const std::ve
 
 CoarseResult solve(const std::vector<Eigen::Vector3d>& source, const std::vector<Eigen::Vector3d>& target,
                    const RobustSolverOptions& options) {
-  if (const std::string why = options.validate(); !why.empty()) {
-    throw std::invalid_argument("RobustSolverOptions." + why);
-  }
+  validate_as("RobustSolverOptions", options);
   if (source.size() != target.size()) {
     throw std::invalid_argument("solve: " + std::to_string(source.size()) + " source vs " +
                                 std::to_string(target.size()) + " target points");

@@ -62,7 +62,7 @@ struct RobustSolverOptions {
   std::uint64_t seed = 1;
   int threads = 1;
 
-  std::string validate() const;  ///< empty if valid, else the bad field and why
+  void validate() const;  ///< throws std::invalid_argument naming the bad field
 };
 
 struct CoarseResult {

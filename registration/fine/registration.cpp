@@ -1,5 +1,6 @@
 #include "registration/fine/registration.hpp"
 
+#include "core/options.hpp"
 #include "registration/preprocess/covariance.hpp"
 #include "registration/factors/gicp_factor.hpp"
 #include "registration/factors/icp_factor.hpp"
@@ -49,23 +50,22 @@ NeighborSearch parse_neighbor_search(const std::string& name) {
 
 const char* neighbor_search_name(NeighborSearch s) { return s == NeighborSearch::KdTree ? "kdtree" : "voxelmap"; }
 
-std::string RegistrationOptions::validate() const {
+void RegistrationOptions::validate() const {
   auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
-  if (!(voxel_size >= 0.0) || !std::isfinite(voxel_size)) return "voxel_size must be >= 0 [m]";
-  if (!positive(max_correspondence_distance)) return "max_correspondence_distance must be > 0 [m]";
-  if (!(initial_gate_factor >= 1.0)) return "initial_gate_factor must be >= 1";
-  if (!(gate_decay > 0.0 && gate_decay <= 1.0)) return "gate_decay must be in (0, 1]";
-  if (num_neighbors < 3) return "num_neighbors must be >= 3";
-  if (!positive(ndt_resolution)) return "ndt_resolution must be > 0 [m]";
-  if (!(ndt_outlier_ratio > 0.0 && ndt_outlier_ratio < 1.0)) return "ndt_outlier_ratio must be in (0, 1)";
-  if (!positive(kernel.scale)) return "kernel.scale must be > 0";
-  if (max_iterations < 1) return "max_iterations must be >= 1";
-  if (!positive(rotation_eps)) return "rotation_eps must be > 0 [rad]";
-  if (!positive(translation_eps)) return "translation_eps must be > 0 [m]";
-  if (!(degeneracy_threshold >= 0.0)) return "degeneracy_threshold must be >= 0";
-  if (threads < 1) return "threads must be >= 1";
-  if (pyramid_levels < 1 || pyramid_levels > 6) return "pyramid_levels must be in 1..6";
-  return {};
+  if (!(voxel_size >= 0.0) || !std::isfinite(voxel_size)) throw std::invalid_argument("voxel_size must be >= 0 [m]");
+  if (!positive(max_correspondence_distance)) throw std::invalid_argument("max_correspondence_distance must be > 0 [m]");
+  if (!(initial_gate_factor >= 1.0)) throw std::invalid_argument("initial_gate_factor must be >= 1");
+  if (!(gate_decay > 0.0 && gate_decay <= 1.0)) throw std::invalid_argument("gate_decay must be in (0, 1]");
+  if (num_neighbors < 3) throw std::invalid_argument("num_neighbors must be >= 3");
+  if (!positive(ndt_resolution)) throw std::invalid_argument("ndt_resolution must be > 0 [m]");
+  if (!(ndt_outlier_ratio > 0.0 && ndt_outlier_ratio < 1.0)) throw std::invalid_argument("ndt_outlier_ratio must be in (0, 1)");
+  if (!positive(kernel.scale)) throw std::invalid_argument("kernel.scale must be > 0");
+  if (max_iterations < 1) throw std::invalid_argument("max_iterations must be >= 1");
+  if (!positive(rotation_eps)) throw std::invalid_argument("rotation_eps must be > 0 [rad]");
+  if (!positive(translation_eps)) throw std::invalid_argument("translation_eps must be > 0 [m]");
+  if (!(degeneracy_threshold >= 0.0)) throw std::invalid_argument("degeneracy_threshold must be >= 0");
+  if (threads < 1) throw std::invalid_argument("threads must be >= 1");
+  if (pyramid_levels < 1 || pyramid_levels > 6) throw std::invalid_argument("pyramid_levels must be in 1..6");
 }
 
 namespace {
@@ -201,9 +201,7 @@ Eigen::Isometry3d optimise_level(const LevelData& d, const RegistrationOptions& 
 RegistrationResult register_clouds(const io::PointCloud& source_cloud, const io::PointCloud& target_cloud,
                                    const Eigen::Isometry3d& init_T_target_source,
                                    const RegistrationOptions& opt, const IterationCallback& on_iteration) {
-  if (const std::string why = opt.validate(); !why.empty()) {
-    throw std::invalid_argument("RegistrationOptions: " + why);
-  }
+  validate_as("RegistrationOptions", opt);
   RegistrationResult result;
   result.T_target_source = init_T_target_source;
   StageTimer timer(result);

@@ -65,7 +65,7 @@ struct RegistrationOptions {
   int threads = 1;
 
   /// Empty if valid, else names the first bad field and why.
-  std::string validate() const;
+  void validate() const;  ///< throws std::invalid_argument naming the bad field
 };
 
 /// Per-iteration progress: iteration index, current gate [m], cost, inliers.

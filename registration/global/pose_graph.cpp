@@ -1,5 +1,6 @@
 #include "registration/global/pose_graph.hpp"
 
+#include "core/options.hpp"
 #include "core/se3.hpp"
 
 #include <Eigen/Sparse>
@@ -10,10 +11,9 @@
 
 namespace georeg::registration {
 
-std::string PoseGraphOptions::validate() const {
-  if (max_iterations < 1) return "max_iterations must be >= 1";
-  if (!(step_eps > 0.0) || !std::isfinite(step_eps)) return "step_eps must be > 0";
-  return {};
+void PoseGraphOptions::validate() const {
+  if (max_iterations < 1) throw std::invalid_argument("max_iterations must be >= 1");
+  if (!(step_eps > 0.0) || !std::isfinite(step_eps)) throw std::invalid_argument("step_eps must be > 0");
 }
 
 void pose_graph_edge_residual(const Eigen::Isometry3d& T_i, const Eigen::Isometry3d& T_j,
@@ -76,7 +76,7 @@ double build(const std::vector<Eigen::Isometry3d>& poses, const std::vector<Pose
 PoseGraphResult optimise_pose_graph(const std::vector<Eigen::Isometry3d>& initial,
                                     const std::vector<PoseGraphEdge>& edges,
                                     const std::vector<PoseGraphPrior>& priors, const PoseGraphOptions& options) {
-  if (const std::string why = options.validate(); !why.empty()) throw std::invalid_argument("PoseGraphOptions: " + why);
+  validate_as("PoseGraphOptions", options);
   if (initial.empty()) throw std::invalid_argument("pose graph: no poses");
   const std::size_t n = initial.size();
   for (const auto& e : edges) {

@@ -38,7 +38,7 @@ struct PoseGraphOptions {
   double step_eps = 1e-8;  ///< stop when the largest increment component is below this [rad, m]
 
   /// Empty if valid, else names the bad field.
-  std::string validate() const;
+  void validate() const;  ///< throws std::invalid_argument naming the bad field
 };
 
 struct PoseGraphResult {

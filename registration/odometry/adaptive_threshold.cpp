@@ -1,21 +1,20 @@
 #include "registration/odometry/adaptive_threshold.hpp"
 
+#include "core/options.hpp"
+
 #include <cmath>
 #include <stdexcept>
 
 namespace georeg::registration {
 
-std::string AdaptiveThresholdOptions::validate() const {
-  if (!(initial_threshold > 0.0) || !std::isfinite(initial_threshold)) return "initial_threshold must be > 0 [m]";
-  if (!(min_motion >= 0.0) || !std::isfinite(min_motion)) return "min_motion must be >= 0 [m]";
-  if (!(max_range > 0.0) || !std::isfinite(max_range)) return "max_range must be > 0 [m]";
-  return {};
+void AdaptiveThresholdOptions::validate() const {
+  if (!(initial_threshold > 0.0) || !std::isfinite(initial_threshold)) throw std::invalid_argument("initial_threshold must be > 0 [m]");
+  if (!(min_motion >= 0.0) || !std::isfinite(min_motion)) throw std::invalid_argument("min_motion must be >= 0 [m]");
+  if (!(max_range > 0.0) || !std::isfinite(max_range)) throw std::invalid_argument("max_range must be > 0 [m]");
 }
 
 AdaptiveThreshold::AdaptiveThreshold(const AdaptiveThresholdOptions& options) : options_(options) {
-  if (const std::string why = options_.validate(); !why.empty()) {
-    throw std::invalid_argument("AdaptiveThresholdOptions: " + why);
-  }
+  validate_as("AdaptiveThresholdOptions", options_);
 }
 
 double AdaptiveThreshold::model_error(const Eigen::Isometry3d& model_deviation, double max_range) {

@@ -22,7 +22,7 @@ struct AdaptiveThresholdOptions {
   double max_range = 100.0;        ///< [m] r_max of the point-displacement bound
 
   /// Empty if valid, else names the bad field.
-  std::string validate() const;
+  void validate() const;  ///< throws std::invalid_argument naming the bad field
 };
 
 class AdaptiveThreshold {

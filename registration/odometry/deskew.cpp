@@ -1,5 +1,6 @@
 #include "registration/odometry/deskew.hpp"
 
+#include "core/options.hpp"
 #include "core/se3.hpp"
 
 #include <algorithm>
@@ -9,13 +10,12 @@
 
 namespace georeg::registration {
 
-std::string DeskewOptions::validate() const {
-  if (!(reference_fraction >= 0.0 && reference_fraction <= 1.0)) return "reference_fraction must lie in [0, 1]";
-  return {};
+void DeskewOptions::validate() const {
+  if (!(reference_fraction >= 0.0 && reference_fraction <= 1.0)) throw std::invalid_argument("reference_fraction must lie in [0, 1]");
 }
 
 std::vector<double> sweep_fractions(const io::PointCloud& cloud, const DeskewOptions& options) {
-  if (const std::string why = options.validate(); !why.empty()) throw std::invalid_argument("DeskewOptions: " + why);
+  validate_as("DeskewOptions", options);
   cloud.check_consistent("deskew input");
   const bool use_time = options.timing == SweepTiming::Time || (options.timing == SweepTiming::Auto && cloud.has_time());
   std::vector<double> s(cloud.size(), 0.5);

@@ -31,7 +31,7 @@ struct DeskewOptions {
   double reference_fraction = 0.5;  ///< s_ref in [0, 1]: sweep instant the output frame belongs to
 
   /// Empty if valid, else names the bad field.
-  std::string validate() const;
+  void validate() const;  ///< throws std::invalid_argument naming the bad field
 };
 
 /// Sweep fraction s in [0, 1] of every point: (t - t_min) / (t_max - t_min) from per-point time,

@@ -1,5 +1,6 @@
 #include "registration/odometry/lidar_odometry.hpp"
 
+#include "core/options.hpp"
 #include "registration/preprocess/preprocess.hpp"
 #include "core/se3.hpp"
 
@@ -21,26 +22,25 @@ RegistrationOptions OdometryOptions::default_registration() {
   return r;
 }
 
-std::string OdometryOptions::validate() const {
-  if (const std::string why = registration.validate(); !why.empty()) return "registration." + why;
-  if (!(min_range >= 0.0) || !std::isfinite(min_range)) return "min_range must be >= 0 [m]";
-  if (!(max_range > min_range) || !std::isfinite(max_range)) return "max_range must be finite and > min_range [m]";
+void OdometryOptions::validate() const {
+  validate_as("registration", registration);
+  if (!(min_range >= 0.0) || !std::isfinite(min_range)) throw std::invalid_argument("min_range must be >= 0 [m]");
+  if (!(max_range > min_range) || !std::isfinite(max_range)) throw std::invalid_argument("max_range must be finite and > min_range [m]");
   if (!(min_correspondence_distance > 0.0) || !std::isfinite(min_correspondence_distance)) {
-    return "min_correspondence_distance must be > 0 [m]";
+    throw std::invalid_argument("min_correspondence_distance must be > 0 [m]");
   }
   LocalMapOptions m = map;
   m.max_range = max_range;
-  if (const std::string why = m.validate(); !why.empty()) return "map." + why;
+  validate_as("map", m);
   AdaptiveThresholdOptions t = threshold;
   t.max_range = max_range;
-  if (const std::string why = t.validate(); !why.empty()) return "threshold." + why;
-  if (const std::string why = deskew_options.validate(); !why.empty()) return "deskew_options." + why;
-  return {};
+  validate_as("threshold", t);
+  validate_as("deskew_options", deskew_options);
 }
 
 namespace {
 OdometryOptions validated(OdometryOptions o) {
-  if (const std::string why = o.validate(); !why.empty()) throw std::invalid_argument("OdometryOptions: " + why);
+  validate_as("OdometryOptions", o);
   o.map.max_range = o.max_range;
   o.threshold.max_range = o.max_range;
   return o;

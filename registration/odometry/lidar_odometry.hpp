@@ -47,7 +47,7 @@ struct OdometryOptions {
 
   static RegistrationOptions default_registration();
   /// Empty if valid, else names the first bad field.
-  std::string validate() const;
+  void validate() const;  ///< throws std::invalid_argument naming the bad field
 };
 
 struct OdometryFrame {

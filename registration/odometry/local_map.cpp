@@ -1,19 +1,20 @@
 #include "registration/odometry/local_map.hpp"
 
+#include "core/options.hpp"
+
 #include <cmath>
 #include <stdexcept>
 
 namespace georeg::registration {
 
-std::string LocalMapOptions::validate() const {
-  if (!(voxel > 0.0) || !std::isfinite(voxel)) return "voxel must be > 0 [m]";
-  if (max_points_per_voxel < 1) return "max_points_per_voxel must be >= 1";
-  if (!(max_range > 0.0) || !std::isfinite(max_range)) return "max_range must be > 0 [m]";
-  return {};
+void LocalMapOptions::validate() const {
+  if (!(voxel > 0.0) || !std::isfinite(voxel)) throw std::invalid_argument("voxel must be > 0 [m]");
+  if (max_points_per_voxel < 1) throw std::invalid_argument("max_points_per_voxel must be >= 1");
+  if (!(max_range > 0.0) || !std::isfinite(max_range)) throw std::invalid_argument("max_range must be > 0 [m]");
 }
 
 LocalMap::LocalMap(const LocalMapOptions& options) : options_(options) {
-  if (const std::string why = options_.validate(); !why.empty()) throw std::invalid_argument("LocalMapOptions: " + why);
+  validate_as("LocalMapOptions", options_);
   inv_voxel_ = 1.0 / options_.voxel;
 }
 

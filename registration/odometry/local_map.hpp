@@ -25,7 +25,7 @@ struct LocalMapOptions {
   double max_range = 100.0;        ///< [m] voxels farther than this from the sensor are removed
 
   /// Empty if valid, else names the bad field.
-  std::string validate() const;
+  void validate() const;  ///< throws std::invalid_argument naming the bad field
 };
 
 class LocalMap {

@@ -1,18 +1,19 @@
 #include "registration/odometry/odometry_fusion.hpp"
 
+#include "core/options.hpp"
+
 #include <cmath>
 #include <stdexcept>
 
 namespace georeg::registration {
 
-std::string FusionOptions::validate() const {
+void FusionOptions::validate() const {
   const auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
-  if (!positive(odometry_sigma_floor_rad)) return "odometry_sigma_floor_rad must be > 0";
-  if (!positive(odometry_sigma_floor_m)) return "odometry_sigma_floor_m must be > 0";
-  if (!positive(failed_sigma_rad)) return "failed_sigma_rad must be > 0";
-  if (!positive(failed_sigma_m)) return "failed_sigma_m must be > 0";
-  if (const std::string why = graph.validate(); !why.empty()) return "graph." + why;
-  return {};
+  if (!positive(odometry_sigma_floor_rad)) throw std::invalid_argument("odometry_sigma_floor_rad must be > 0");
+  if (!positive(odometry_sigma_floor_m)) throw std::invalid_argument("odometry_sigma_floor_m must be > 0");
+  if (!positive(failed_sigma_rad)) throw std::invalid_argument("failed_sigma_rad must be > 0");
+  if (!positive(failed_sigma_m)) throw std::invalid_argument("failed_sigma_m must be > 0");
+  validate_as("graph", graph);
 }
 
 namespace {
@@ -24,7 +25,7 @@ Matrix6d diagonal_covariance(double sigma_rad, double sigma_m) {
 }  // namespace
 
 std::vector<PoseGraphEdge> odometry_edges(const std::vector<OdometryFrame>& frames, const FusionOptions& options) {
-  if (const std::string why = options.validate(); !why.empty()) throw std::invalid_argument("FusionOptions: " + why);
+  validate_as("FusionOptions", options);
   std::vector<PoseGraphEdge> edges;
   for (std::size_t k = 1; k < frames.size(); ++k) {
     PoseGraphEdge e;
@@ -50,7 +51,7 @@ PoseGraphResult fuse_odometry_with_priors(const std::vector<OdometryFrame>& fram
   odom.reserve(frames.size());
   for (const auto& f : frames) odom.push_back(f.T_world_sensor);
   if (priors.empty()) {
-    if (const std::string why = options.validate(); !why.empty()) throw std::invalid_argument("FusionOptions: " + why);
+    validate_as("FusionOptions", options);
     PoseGraphResult r;
     r.poses = odom;
     r.converged = true;

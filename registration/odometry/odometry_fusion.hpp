@@ -26,7 +26,7 @@ struct FusionOptions {
   PoseGraphOptions graph;
 
   /// Empty if valid, else names the bad field.
-  std::string validate() const;
+  void validate() const;  ///< throws std::invalid_argument naming the bad field
 };
 
 /// The odometry edges of `frames` (frames[k-1] -> frames[k]) as stated above.

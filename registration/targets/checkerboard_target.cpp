@@ -1,5 +1,6 @@
 #include "registration/targets/checkerboard_target.hpp"
 
+#include "core/options.hpp"
 #include "registration/search/kdtree.hpp"
 #include "registration/search/voxel_hash.hpp"
 
@@ -24,9 +25,7 @@ constexpr double kPi = 3.14159265358979323846;
 bool positive(double v) { return v > 0.0 && std::isfinite(v); }
 
 void check_input(const io::PointCloud& cloud, const CheckerboardDetectionOptions& options) {
-  if (const std::string why = options.validate(); !why.empty()) {
-    throw std::invalid_argument("CheckerboardDetectionOptions." + why);
-  }
+  validate_as("CheckerboardDetectionOptions", options);
   if (!cloud.has_intensity()) throw std::invalid_argument("checkerboard detection: the cloud has no intensity");
   cloud.check_consistent("checkerboard detection cloud");
 }
@@ -284,22 +283,21 @@ CheckerboardDetection measure(const io::PointCloud& cloud, const Eigen::Vector3d
 
 }  // namespace
 
-std::string CheckerboardDetectionOptions::validate() const {
-  if (!positive(board_side_m)) return "board_side_m must be > 0 [m]";
-  if (squares < 2 || squares % 2 != 0) return "squares must be even and >= 2 (the centre is where four squares meet)";
-  if (!viewpoint.allFinite()) return "viewpoint must be finite";
-  if (!(search_radius_m >= 0.0) || !std::isfinite(search_radius_m)) return "search_radius_m must be >= 0 [m]";
-  if (!positive(plane_band_m)) return "plane_band_m must be > 0 [m]";
-  if (ransac_iterations < 1) return "ransac_iterations must be >= 1";
-  if (!(pixel_m >= 0.0) || !std::isfinite(pixel_m)) return "pixel_m must be >= 0 [m]";
-  if (max_image_pixels < 32) return "max_image_pixels must be >= 32";
-  if (min_points < 10) return "min_points must be >= 10";
-  if (!positive(max_plane_rms_m)) return "max_plane_rms_m must be > 0 [m]";
-  if (!(min_contrast > 0.0 && min_contrast < 1.0)) return "min_contrast must be in (0, 1)";
-  if (contrast_neighbors < 3) return "contrast_neighbors must be >= 3";
-  if (!(min_fill > 0.0 && min_fill <= 1.0)) return "min_fill must be in (0, 1]";
-  if (threads < 1) return "threads must be >= 1";
-  return {};
+void CheckerboardDetectionOptions::validate() const {
+  if (!positive(board_side_m)) throw std::invalid_argument("board_side_m must be > 0 [m]");
+  if (squares < 2 || squares % 2 != 0) throw std::invalid_argument("squares must be even and >= 2 (the centre is where four squares meet)");
+  if (!viewpoint.allFinite()) throw std::invalid_argument("viewpoint must be finite");
+  if (!(search_radius_m >= 0.0) || !std::isfinite(search_radius_m)) throw std::invalid_argument("search_radius_m must be >= 0 [m]");
+  if (!positive(plane_band_m)) throw std::invalid_argument("plane_band_m must be > 0 [m]");
+  if (ransac_iterations < 1) throw std::invalid_argument("ransac_iterations must be >= 1");
+  if (!(pixel_m >= 0.0) || !std::isfinite(pixel_m)) throw std::invalid_argument("pixel_m must be >= 0 [m]");
+  if (max_image_pixels < 32) throw std::invalid_argument("max_image_pixels must be >= 32");
+  if (min_points < 10) throw std::invalid_argument("min_points must be >= 10");
+  if (!positive(max_plane_rms_m)) throw std::invalid_argument("max_plane_rms_m must be > 0 [m]");
+  if (!(min_contrast > 0.0 && min_contrast < 1.0)) throw std::invalid_argument("min_contrast must be in (0, 1)");
+  if (contrast_neighbors < 3) throw std::invalid_argument("contrast_neighbors must be >= 3");
+  if (!(min_fill > 0.0 && min_fill <= 1.0)) throw std::invalid_argument("min_fill must be in (0, 1]");
+  if (threads < 1) throw std::invalid_argument("threads must be >= 1");
 }
 
 CheckerboardDetection detect_checkerboard_at(const io::PointCloud& cloud, const Eigen::Vector3d& approx_centre,

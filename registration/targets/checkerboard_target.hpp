@@ -56,7 +56,7 @@ struct CheckerboardDetectionOptions {
   int contrast_neighbors = 10;    ///< k for the local contrast of detect_checkerboards, >= 3
   std::uint64_t seed = 1;
   int threads = 1;                ///< >= 1
-  std::string validate() const;   ///< empty if valid, else the bad field and why
+  void validate() const;  ///< throws std::invalid_argument naming the bad field
 };
 
 struct CheckerboardDetection {

@@ -1,5 +1,6 @@
 #include "registration/targets/sphere_target.hpp"
 
+#include "core/options.hpp"
 #include "registration/preprocess/covariance.hpp"
 #include "registration/search/kdtree.hpp"
 #include "registration/search/voxel_hash.hpp"
@@ -102,37 +103,33 @@ enum class Verdict { Accepted, TooFewPoints, NotConverged, RadiusMisfit, Rms, Co
 
 }  // namespace
 
-std::string SphereFitOptions::validate() const {
-  if (!positive(radius_m)) return "radius_m must be > 0 [m]";
-  if (!positive(inlier_band_m)) return "inlier_band_m must be > 0 [m]";
-  if (max_iterations < 1) return "max_iterations must be >= 1";
-  if (!positive(convergence_m)) return "convergence_m must be > 0 [m]";
-  return {};
+void SphereFitOptions::validate() const {
+  if (!positive(radius_m)) throw std::invalid_argument("radius_m must be > 0 [m]");
+  if (!positive(inlier_band_m)) throw std::invalid_argument("inlier_band_m must be > 0 [m]");
+  if (max_iterations < 1) throw std::invalid_argument("max_iterations must be >= 1");
+  if (!positive(convergence_m)) throw std::invalid_argument("convergence_m must be > 0 [m]");
 }
 
-std::string SphereDetectionOptions::validate() const {
-  if (const std::string why = fit.validate(); !why.empty()) return "fit." + why;
-  if (!viewpoint.allFinite()) return "viewpoint must be finite";
-  if (normal_neighbors < 5) return "normal_neighbors must be >= 5";
-  if (!(vote_cell_m >= 0.0) || !std::isfinite(vote_cell_m)) return "vote_cell_m must be >= 0 [m]";
-  if (!(min_vote_ratio > 0.0 && min_vote_ratio <= 1.0)) return "min_vote_ratio must be in (0, 1]";
-  if (ransac_iterations < 1) return "ransac_iterations must be >= 1";
-  if (!positive(ransac_radius_tolerance_m)) return "ransac_radius_tolerance_m must be > 0 [m]";
-  if (min_points < 5) return "min_points must be >= 5";
-  if (!positive(max_rms_m)) return "max_rms_m must be > 0 [m]";
-  if (!positive(max_radius_misfit_m)) return "max_radius_misfit_m must be > 0 [m]";
-  if (!(min_coverage >= 0.0 && min_coverage <= 1.0)) return "min_coverage must be in [0, 1]";
-  if (!(max_front_shell_ratio >= 0.0 && max_front_shell_ratio <= 1.0)) return "max_front_shell_ratio must be in [0, 1]";
-  if (max_candidates < 1) return "max_candidates must be >= 1";
-  if (threads < 1) return "threads must be >= 1";
-  return {};
+void SphereDetectionOptions::validate() const {
+  validate_as("fit", fit);
+  if (!viewpoint.allFinite()) throw std::invalid_argument("viewpoint must be finite");
+  if (normal_neighbors < 5) throw std::invalid_argument("normal_neighbors must be >= 5");
+  if (!(vote_cell_m >= 0.0) || !std::isfinite(vote_cell_m)) throw std::invalid_argument("vote_cell_m must be >= 0 [m]");
+  if (!(min_vote_ratio > 0.0 && min_vote_ratio <= 1.0)) throw std::invalid_argument("min_vote_ratio must be in (0, 1]");
+  if (ransac_iterations < 1) throw std::invalid_argument("ransac_iterations must be >= 1");
+  if (!positive(ransac_radius_tolerance_m)) throw std::invalid_argument("ransac_radius_tolerance_m must be > 0 [m]");
+  if (min_points < 5) throw std::invalid_argument("min_points must be >= 5");
+  if (!positive(max_rms_m)) throw std::invalid_argument("max_rms_m must be > 0 [m]");
+  if (!positive(max_radius_misfit_m)) throw std::invalid_argument("max_radius_misfit_m must be > 0 [m]");
+  if (!(min_coverage >= 0.0 && min_coverage <= 1.0)) throw std::invalid_argument("min_coverage must be in [0, 1]");
+  if (!(max_front_shell_ratio >= 0.0 && max_front_shell_ratio <= 1.0)) throw std::invalid_argument("max_front_shell_ratio must be in [0, 1]");
+  if (max_candidates < 1) throw std::invalid_argument("max_candidates must be >= 1");
+  if (threads < 1) throw std::invalid_argument("threads must be >= 1");
 }
 
 SphereFit fit_sphere(const std::vector<Eigen::Vector3d>& points, const std::vector<std::size_t>& indices,
                      const Eigen::Vector3d& initial_centre, const SphereFitOptions& options) {
-  if (const std::string why = options.validate(); !why.empty()) {
-    throw std::invalid_argument("SphereFitOptions." + why);
-  }
+  validate_as("SphereFitOptions", options);
   // Unknowns [cx, cy, cz(, R)], relative to the initial centre so sums stay exact at UTM scale.
   const int u = options.estimate_radius ? 4 : 3;
   const double band = options.inlier_band_m;
@@ -222,9 +219,7 @@ SphereFit fit_sphere(const std::vector<Eigen::Vector3d>& points, const std::vect
 }
 
 SphereDetectionResult detect_spheres(const io::PointCloud& cloud, const SphereDetectionOptions& options) {
-  if (const std::string why = options.validate(); !why.empty()) {
-    throw std::invalid_argument("SphereDetectionOptions." + why);
-  }
+  validate_as("SphereDetectionOptions", options);
   const auto t0 = std::chrono::steady_clock::now();
   SphereDetectionResult result;
   const std::size_t n = cloud.size();

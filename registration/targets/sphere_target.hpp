@@ -47,7 +47,7 @@ struct SphereFitOptions {
   double inlier_band_m = 0.008;      ///< |r_i| kept as inliers around each centre estimate [m], > 0 (~4 sigma)
   int max_iterations = 20;           ///< Gauss-Newton iterations, >= 1
   double convergence_m = 1e-7;       ///< stop when the centre step is below this [m], > 0
-  std::string validate() const;      ///< empty if valid, else the bad field and why
+  void validate() const;  ///< throws std::invalid_argument naming the bad field
 };
 
 /// A fitted sphere. Covariances in m^2; the point set is `inliers` (indices into the cloud given).
@@ -95,7 +95,7 @@ struct SphereDetectionOptions {
   std::size_t max_candidates = 5000;         ///< strongest vote cells verified, >= 1
   std::uint64_t seed = 1;
   int threads = 1;                           ///< >= 1
-  std::string validate() const;              ///< empty if valid, else the bad field and why
+  void validate() const;  ///< throws std::invalid_argument naming the bad field
 };
 
 /// Why candidates were not reported (each candidate counted once, at its first failed test).

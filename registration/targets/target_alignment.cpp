@@ -1,5 +1,6 @@
 #include "registration/targets/target_alignment.hpp"
 
+#include "core/options.hpp"
 #include "core/se3.hpp"
 #include "registration/coarse/rigid_fit.hpp"
 #include "core/distributions.hpp"
@@ -240,14 +241,13 @@ std::vector<TargetPair> pair_by_id(const std::vector<TargetObservation>& source,
   return pairs;
 }
 
-std::string TargetAlignmentOptions::validate() const {
-  if (!(alpha_w >= 0.0 && alpha_w < 1.0)) return "alpha_w must be in [0, 1)";
-  if (!(alpha_global > 0.0 && alpha_global < 1.0)) return "alpha_global must be in (0, 1)";
-  if (min_targets < 3) return "min_targets must be >= 3";
-  if (max_excluded < -1) return "max_excluded must be >= -1";
-  if (max_reweightings < 1) return "max_reweightings must be >= 1";
-  if (max_solver_iterations < 1) return "max_solver_iterations must be >= 1";
-  return {};
+void TargetAlignmentOptions::validate() const {
+  if (!(alpha_w >= 0.0 && alpha_w < 1.0)) throw std::invalid_argument("alpha_w must be in [0, 1)");
+  if (!(alpha_global > 0.0 && alpha_global < 1.0)) throw std::invalid_argument("alpha_global must be in (0, 1)");
+  if (min_targets < 3) throw std::invalid_argument("min_targets must be >= 3");
+  if (max_excluded < -1) throw std::invalid_argument("max_excluded must be >= -1");
+  if (max_reweightings < 1) throw std::invalid_argument("max_reweightings must be >= 1");
+  if (max_solver_iterations < 1) throw std::invalid_argument("max_solver_iterations must be >= 1");
 }
 
 Eigen::Vector3d target_misclosure(const Eigen::Matrix3d& R, const Eigen::Vector3d& t, double s,
@@ -281,9 +281,7 @@ double check_target_cost_jacobian(const TargetPair& pair, const Eigen::Vector3d&
 }
 
 TargetAlignmentResult align_targets(const std::vector<TargetPair>& pairs, const TargetAlignmentOptions& options) {
-  if (const std::string why = options.validate(); !why.empty()) {
-    throw std::invalid_argument("target alignment options: " + why);
-  }
+  validate_as("TargetAlignmentOptions", options);
   for (const auto& p : pairs) {
     check_observation(p.source, "source");
     check_observation(p.target, "target");

@@ -64,7 +64,7 @@ struct TargetAlignmentOptions {
   int max_reweightings = 10;      ///< covariance-propagation rounds per adjustment (>= 1)
   int max_solver_iterations = 50; ///< Ceres iterations per round (>= 1)
 
-  std::string validate() const;  ///< empty if valid, else the bad field and why
+  void validate() const;  ///< throws std::invalid_argument naming the bad field
 };
 
 /// The per-target figures, in the target frame, for each input pair (excluded ones too).

@@ -1,5 +1,7 @@
 #include "registration/targets/target_matching.hpp"
 
+#include "core/options.hpp"
+
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -8,12 +10,11 @@
 
 namespace georeg::registration {
 
-std::string TargetMatchingOptions::validate() const {
-  if (!(sigma_factor > 0.0)) return "sigma_factor must be > 0";
-  if (!(min_tolerance_m >= 0.0)) return "min_tolerance_m must be >= 0";
-  if (!(scale_tolerance >= 0.0)) return "scale_tolerance must be >= 0";
-  if (max_candidates < 1) return "max_candidates must be >= 1";
-  return {};
+void TargetMatchingOptions::validate() const {
+  if (!(sigma_factor > 0.0)) throw std::invalid_argument("sigma_factor must be > 0");
+  if (!(min_tolerance_m >= 0.0)) throw std::invalid_argument("min_tolerance_m must be >= 0");
+  if (!(scale_tolerance >= 0.0)) throw std::invalid_argument("scale_tolerance must be >= 0");
+  if (max_candidates < 1) throw std::invalid_argument("max_candidates must be >= 1");
 }
 
 namespace {
@@ -44,9 +45,7 @@ std::vector<Edge> distance_table(const std::vector<TargetObservation>& list) {
 TargetMatchingResult match_targets(const std::vector<TargetObservation>& source,
                                    const std::vector<TargetObservation>& target,
                                    const TargetMatchingOptions& options) {
-  if (const std::string why = options.validate(); !why.empty()) {
-    throw std::invalid_argument("target matching options: " + why);
-  }
+  validate_as("TargetMatchingOptions", options);
   TargetMatchingResult res;
   const std::size_t ns = source.size(), nt = target.size();
   res.candidates = ns * nt;

@@ -33,7 +33,7 @@ struct TargetMatchingOptions {
   std::size_t max_candidates = 20000;  ///< source x target candidates allowed (graph cost O(n^2))
   MaxCliqueOptions clique;
 
-  std::string validate() const;  ///< empty if valid, else the bad field and why
+  void validate() const;  ///< throws std::invalid_argument naming the bad field
 };
 
 struct TargetMatchingResult {

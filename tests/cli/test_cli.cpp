@@ -2,9 +2,10 @@
 // to result.json; each bad input checks the `error:` line, the exit code and that nothing was
 // written.
 
+#include "support/scratch_dir.hpp"
 #include "io/matrix_text.hpp"
 #include "io/point_cloud_io.hpp"
-#include "test_data.hpp"
+#include "support/data.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -31,15 +32,7 @@ struct CliRun {
 
 class Cli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("georeg_cli_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string path(const std::string& name) const { return dir_.file(name); }
 
   CliRun run(const std::string& args) const {
     const std::string out = path("stdout.txt"), err = path("stderr.txt");
@@ -58,7 +51,7 @@ class Cli : public ::testing::Test {
   /// Files in the work dir other than the captured stdout/stderr.
   std::vector<std::string> outputs() const {
     std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(dir_)) {
+    for (const auto& e : fs::directory_iterator(dir_.path())) {
       const std::string n = e.path().filename().string();
       if (n != "stdout.txt" && n != "stderr.txt") names.push_back(n);
     }
@@ -73,7 +66,7 @@ class Cli : public ::testing::Test {
     EXPECT_TRUE(outputs().empty()) << "left behind: " << outputs().front();
   }
 
-  fs::path dir_;
+  georeg::test::ScratchDir dir_;
 };
 
 const std::string kHdl = "pointclouds/hdl32_lidar_pair_koide/small_gicp/";
@@ -404,17 +397,10 @@ namespace {
 
 /// Inputs written outside the Cli work dir, so expect_error's "nothing written" check still holds.
 struct InputDir {
-  fs::path dir;
-  explicit InputDir(const std::string& name)
-      : dir(fs::temp_directory_path() / ("georeg_cli_in_" + std::to_string(::getpid()) + "_" + name)) {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~InputDir() { fs::remove_all(dir); }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream((dir / name).string()) << text;
-    return (dir / name).string();
-  }
+  georeg::test::ScratchDir scratch;
+  fs::path dir = scratch.path();
+  explicit InputDir(const std::string&) {}
+  std::string write(const std::string& name, const std::string& text) const { return scratch.write(name, text); }
 };
 
 const std::string kComma = "trajectory/comma2k19_example1/csv/";
@@ -769,9 +755,7 @@ class GeorefCli : public Cli {
 
   void SetUp() override {
     Cli::SetUp();
-    in_ = fs::path(dir_.string() + "_inputs");
-    fs::remove_all(in_);
-    fs::create_directories(in_ / "scans");
+    fs::create_directories(in_.path() / "scans");
     std::ofstream t(input("traj.csv"));
     t << "# world: EPSG:32632\n# time: gps_week_seconds\n"
       << "t_s,E_m,N_m,U_m,roll_deg,pitch_deg,heading_deg,sigma_E_m,sigma_N_m,sigma_U_m\n";
@@ -783,12 +767,7 @@ class GeorefCli : public Cli {
     c.close();
     for (int f = 0; f < kFrames; ++f) georeg::io::write_point_cloud(input("scans/frame_" + std::to_string(f) + ".pcd"), frame(f));
   }
-  void TearDown() override {
-    fs::remove_all(in_);
-    Cli::TearDown();
-  }
-
-  std::string input(const std::string& name) const { return (in_ / name).string(); }
+  std::string input(const std::string& name) const { return in_.file(name); }
 
   static double point_time(int f, int j) { return 100.0 + 0.1 * f + 0.0004 * j; }
   static Eigen::Vector3d scanner_point(int j) { return {5.0 + 0.05 * j, -3.0 + 0.01 * j, 0.5 - 0.002 * j}; }
@@ -815,7 +794,7 @@ class GeorefCli : public Cli {
            " --out " + out;
   }
 
-  fs::path in_;
+  georeg::test::ScratchDir in_;  ///< inputs, outside the work dir that expect_error checks
 };
 
 }  // namespace

@@ -1,9 +1,10 @@
 #pragma once
-// Helpers for the io tests: a scratch directory, InputError assertions, a synthetic cloud.
+// Helpers for the io tests: a synthetic cloud with every attribute, file text, float rounding.
 
-#include "io/error.hpp"
 #include "io/point_cloud.hpp"
-#include "tests/test_data.hpp"
+#include "support/data.hpp"
+#include "support/expect_error.hpp"
+#include "support/scratch_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,48 +16,6 @@
 #include <string>
 
 namespace georeg::test {
-
-/// A fresh directory under the system temp dir, removed with its contents at scope exit.
-class ScratchDir {
- public:
-  ScratchDir() {
-    std::string tmpl = (std::filesystem::temp_directory_path() / "georeg_io_test_XXXXXX").string();
-    if (!::mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
-    path_ = tmpl;
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-  /// Number of entries in the directory (to check a failed write left nothing behind).
-  std::size_t entries() const {
-    return static_cast<std::size_t>(std::distance(std::filesystem::directory_iterator(path_), {}));
-  }
-  /// Writes raw bytes to a file in the directory and returns its path.
-  std::string write(const std::string& name, const std::string& bytes) const {
-    std::ofstream(file(name), std::ios::binary) << bytes;
-    return file(name);
-  }
-
- private:
-  std::filesystem::path path_;
-};
-
-/// Runs f, expecting an io::InputError whose message contains every phrase (file name first).
-template <typename F>
-void expect_input_error(F&& f, std::initializer_list<std::string> phrases) {
-  try {
-    f();
-    ADD_FAILURE() << "expected io::InputError, nothing was thrown";
-  } catch (const io::InputError& e) {
-    const std::string msg = e.what();
-    for (const std::string& p : phrases) EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
-  }
-}
 
 inline std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -4,7 +4,7 @@
 
 #include "io/error.hpp"
 #include "io/gins_gnss.hpp"
-#include "test_data.hpp"
+#include "support/data.hpp"
 
 #include <gtest/gtest.h>
 

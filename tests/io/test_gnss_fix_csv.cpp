@@ -1,10 +1,11 @@
 // GNSS fixes CSV: a real receiver log through NMEA -> CSV -> fixes is exact; bad files name the
 // line and column.
 
+#include "support/scratch_dir.hpp"
 #include "io/error.hpp"
 #include "io/gnss_fix_csv.hpp"
 #include "io/nmea.hpp"
-#include "test_data.hpp"
+#include "support/data.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,9 +17,8 @@ using namespace georeg::io;
 
 namespace {
 std::string scratch(const std::string& name, const std::string& content = {}) {
-  const fs::path p = fs::temp_directory_path() / ("georeg_fixcsv_" + name);
-  if (!content.empty()) std::ofstream(p) << content;
-  return p.string();
+  static const georeg::test::ScratchDir dir;
+  return content.empty() ? dir.file(name) : dir.write(name, content);
 }
 
 void expect_error(const std::string& path, const std::string& phrase) {

@@ -4,7 +4,7 @@
 #include "io/las.hpp"
 #include "io/point_cloud_io.hpp"
 #include "io_test_util.hpp"
-#include "test_data.hpp"
+#include "support/data.hpp"
 
 #include <gtest/gtest.h>
 

@@ -15,7 +15,7 @@
 #include "io/nmea.hpp"
 #include "io/nmea_field.hpp"
 #include "io/nmea_sentence.hpp"
-#include "test_data.hpp"
+#include "support/data.hpp"
 
 namespace georeg::io {
 namespace {

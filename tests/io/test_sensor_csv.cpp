@@ -3,7 +3,7 @@
 
 #include "io/error.hpp"
 #include "io/sensor_csv.hpp"
-#include "test_data.hpp"
+#include "support/data.hpp"
 
 #include <gtest/gtest.h>
 

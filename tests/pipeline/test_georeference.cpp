@@ -8,6 +8,7 @@
 // coordinates through LAS write/read to 0.1 mm, the grid scale k, thread-count independence;
 // the pose cache against exact SLERP; malformed calib.yaml errors.
 
+#include "support/scratch_dir.hpp"
 #include "io/error.hpp"
 #include "io/las.hpp"
 #include "pipeline/georeference.hpp"
@@ -135,7 +136,8 @@ Errors errors(const Drive& d, const std::vector<io::PointCloud>& clouds) {
 }
 
 std::string temp_path(const std::string& name) {
-  return (fs::temp_directory_path() / ("georeg_georef_" + std::to_string(::getpid()) + "_" + name)).string();
+  static const georeg::test::ScratchDir dir;
+  return dir.file(name);
 }
 
 void write_text(const std::string& path, const std::string& text) {

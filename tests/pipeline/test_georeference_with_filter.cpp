@@ -30,7 +30,7 @@
 #include "trajectory/ins/ins_smoother.hpp"
 #include "trajectory/poses/navigation_solution.hpp"
 #include "pipeline/simulation/simulate.hpp"
-#include "registration/test_support.hpp"
+#include "support/median.hpp"
 
 #include <gtest/gtest.h>
 

@@ -10,7 +10,7 @@
 #include "pipeline/simulation/simulate_scanner.hpp"
 #include "pipeline/simulation/simulate_scene.hpp"
 #include "pipeline/simulation/simulate_targets.hpp"
-#include "test_data.hpp"
+#include "support/data.hpp"
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 
 #include "io/matrix_text.hpp"
 #include "io/point_cloud_io.hpp"
-#include "test_data.hpp"
+#include "support/data.hpp"
 
 #include <Eigen/Geometry>
 

@@ -15,8 +15,10 @@
 #include "registration/coarse/coarse_registration.hpp"
 #include "pipeline/simulation/random_pose.hpp"
 #include "registration/search/kdtree.hpp"
-#include "test_data.hpp"
-#include "test_support.hpp"
+#include "support/data.hpp"
+#include "support/long_tests.hpp"
+#include "support/median.hpp"
+#include "support/pose_error.hpp"
 
 #include <gtest/gtest.h>
 

@@ -14,8 +14,10 @@
 #include "registration/fine/registration.hpp"
 #include "registration/coarse/robust_global.hpp"
 #include "real_pairs.hpp"
-#include "test_data.hpp"
-#include "test_support.hpp"
+#include "support/data.hpp"
+#include "support/long_tests.hpp"
+#include "support/median.hpp"
+#include "support/pose_error.hpp"
 
 #include <gtest/gtest.h>
 

@@ -5,6 +5,7 @@
 //  - real 64-beam sequence (issue 3 must-hold): odometry chained 0->5 against a direct 0->5
 //    registration, and the merged cloud's point-to-plane agreement between overlapping frames.
 
+#include "support/expect_error.hpp"
 #include "io/kitti_bin.hpp"
 #include "registration/odometry/adaptive_threshold.hpp"
 #include "registration/preprocess/covariance.hpp"
@@ -15,8 +16,8 @@
 #include "registration/odometry/odometry_fusion.hpp"
 #include "registration/global/pose_graph.hpp"
 #include "core/se3.hpp"
-#include "registration/test_support.hpp"
-#include "test_data.hpp"
+#include "support/pose_error.hpp"
+#include "support/data.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
@@ -387,7 +388,7 @@ TEST(LidarOdometryReal, Hdl64WithDeskewHoldsTheSameBounds) {
 TEST(LidarOdometry, RejectsBadOptionsAndEmptyScans) {
   reg::OdometryOptions o;
   o.max_range = 1.0;  // below min_range
-  EXPECT_NE(o.validate().find("max_range"), std::string::npos);
+  EXPECT_NE(georeg::test::invalid_argument_message([&] { o.validate(); }).find("max_range"), std::string::npos);
   EXPECT_THROW(reg::LidarOdometry{o}, std::invalid_argument);
   reg::LidarOdometry odo;
   georeg::io::PointCloud near;

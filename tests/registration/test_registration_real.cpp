@@ -5,8 +5,8 @@
 #include "io/point_cloud_io.hpp"
 #include "registration/fine/registration.hpp"
 #include "real_pairs.hpp"
-#include "test_data.hpp"
-#include "test_support.hpp"
+#include "support/data.hpp"
+#include "support/pose_error.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,6 +2,7 @@
 // hash, downsampling, KD-tree against brute force, covariances, point Jacobians (numerically),
 // exact recovery of a known transform on a simulated scene, degenerate input and determinism.
 
+#include "support/expect_error.hpp"
 #include "registration/preprocess/covariance.hpp"
 #include "registration/search/kdtree.hpp"
 #include "core/se3.hpp"
@@ -11,7 +12,7 @@
 #include "registration/factors/robust_kernel.hpp"
 #include "registration/search/voxel_hash.hpp"
 #include "registration/search/voxel_map.hpp"
-#include "test_support.hpp"
+#include "support/pose_error.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
@@ -331,12 +332,12 @@ TEST(Degenerate, TooFewAndNonFinitePointsAreResultsNotCrashes) {
 
 TEST(Options, ValidateNamesTheBadField) {
   RegistrationOptions opt;
-  EXPECT_TRUE(opt.validate().empty());
+  EXPECT_NO_THROW(opt.validate());
   opt.max_correspondence_distance = -1;
-  EXPECT_NE(opt.validate().find("max_correspondence_distance"), std::string::npos);
+  EXPECT_NE(georeg::test::invalid_argument_message([&] { opt.validate(); }).find("max_correspondence_distance"), std::string::npos);
   opt = {};
   opt.threads = 0;
-  EXPECT_NE(opt.validate().find("threads"), std::string::npos);
+  EXPECT_NE(georeg::test::invalid_argument_message([&] { opt.validate(); }).find("threads"), std::string::npos);
   EXPECT_THROW(register_clouds(simulated_scene(10, 1), simulated_scene(10, 1), Eigen::Isometry3d::Identity(), opt),
                std::invalid_argument);
   EXPECT_THROW(parse_method("sicp"), std::invalid_argument);

@@ -7,6 +7,8 @@
 // Noise model: "targets with 2 mm noise" is read as a centre error of 2 mm RMS (3-D) in each scan,
 // i.e. sigma = 2 / sqrt(3) mm per axis, as the "sphere centres within 2 mm RMS".
 
+#include "support/expect_error.hpp"
+#include "support/scratch_dir.hpp"
 #include "io/error.hpp"
 #include "io/matrix_text.hpp"
 #include "io/point_cloud_io.hpp"
@@ -16,8 +18,8 @@
 #include "registration/fine/registration.hpp"
 #include "registration/targets/target_alignment.hpp"
 #include "registration/targets/target_matching.hpp"
-#include "registration/test_support.hpp"
-#include "test_data.hpp"
+#include "support/pose_error.hpp"
+#include "support/data.hpp"
 
 #include <gtest/gtest.h>
 
@@ -380,7 +382,7 @@ TEST(TargetAlignment, TooFewOrCollinearTargetsAreAResult) {
   EXPECT_THROW(align_targets(pairs), std::invalid_argument);
   TargetAlignmentOptions o;
   o.min_targets = 2;
-  EXPECT_NE(o.validate().find("min_targets"), std::string::npos);
+  EXPECT_NE(georeg::test::invalid_argument_message([&] { o.validate(); }).find("min_targets"), std::string::npos);
   EXPECT_THROW(align_targets(pairs, o), std::invalid_argument);
 }
 
@@ -526,16 +528,8 @@ TEST(TargetAlignment, TargetsSimulatedIntoTheRealHdl32PairThenFine) {
 
 class TargetCsv : public ::testing::Test {
  protected:
-  std::string write(const std::string& name, const std::string& text) {
-    const std::string p = (std::filesystem::temp_directory_path() / ("georeg_tcsv_" + name)).string();
-    std::ofstream(p) << text;
-    files_.push_back(p);
-    return p;
-  }
-  void TearDown() override {
-    for (const auto& f : files_) std::filesystem::remove(f);
-  }
-  std::vector<std::string> files_;
+  std::string write(const std::string& name, const std::string& text) { return dir_.write(name, text); }
+  georeg::test::ScratchDir dir_;
 };
 
 TEST_F(TargetCsv, RoundTripWithAndWithoutSigmas) {

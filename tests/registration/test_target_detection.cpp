@@ -8,7 +8,7 @@
 #include "io/point_cloud_io.hpp"
 #include "pipeline/simulation/simulate_targets.hpp"
 #include "target_test_support.hpp"
-#include "test_data.hpp"
+#include "support/data.hpp"
 
 #include <gtest/gtest.h>
 

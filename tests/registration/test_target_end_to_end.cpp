@@ -17,9 +17,9 @@
 #include "registration/targets/sphere_target.hpp"
 #include "registration/targets/target_alignment.hpp"
 #include "registration/targets/target_matching.hpp"
-#include "registration/test_support.hpp"
+#include "support/pose_error.hpp"
 #include "target_test_support.hpp"
-#include "test_data.hpp"
+#include "support/data.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Sensor error models and on-the-fly calibration from GNSS baselines: exact on simulated drives,
 // and on the real comma2k19 drive against the values its reference implies (folder README).
 
-#include "test_data.hpp"
+#include "support/data.hpp"
 #include "trajectory/calibration/baseline_calibration.hpp"
 #include "trajectory/geodesy/geodesy.hpp"
 #include "io/npy.hpp"

@@ -8,7 +8,7 @@
 #include "trajectory/poses/navigation_solution.hpp"
 #include "trajectory/poses/pose_trajectory_io.hpp"
 
-#include "test_data.hpp"
+#include "support/data.hpp"
 
 #include <gtest/gtest.h>
 

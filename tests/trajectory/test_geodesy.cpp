@@ -5,7 +5,7 @@
 
 #include "trajectory/geodesy/geodesy.hpp"
 
-#include "test_data.hpp"
+#include "support/data.hpp"
 
 #include <GeographicLib/TransverseMercator.hpp>
 #include <gtest/gtest.h>

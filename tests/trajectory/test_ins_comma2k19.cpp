@@ -3,7 +3,7 @@
 
 #include "io/sensor_csv.hpp"
 #include "pipeline/sensor_calibration.hpp"
-#include "test_data.hpp"
+#include "support/data.hpp"
 #include "trajectory/ins/ins_filter.hpp"
 #include "trajectory/poses/evaluate.hpp"
 #include "trajectory/ins/ins_output.hpp"

@@ -2,7 +2,7 @@
 // covariance tells the truth (NEES), calibration states land within 3 sigma of the simulated
 // values, and on clean data the global test rejects about alpha of the updates.
 
-#include "test_data.hpp"
+#include "support/data.hpp"
 #include "core/distributions.hpp"
 #include "trajectory/ins/ins_filter.hpp"
 #include "pipeline/simulation/ins_simulation.hpp"

@@ -8,7 +8,7 @@
 
 #include "trajectory/poses/pose_trajectory_io.hpp"
 #include "pipeline/sensor_calibration.hpp"
-#include "test_data.hpp"
+#include "support/data.hpp"
 #include "core/distributions.hpp"
 #include "trajectory/geodesy/geodesy.hpp"
 #include "trajectory/planar/planar_filter.hpp"

@@ -5,11 +5,12 @@
 // files raising io::InputError that names the file and the line; the comma2k19 readers on the real
 // files.
 
+#include "support/scratch_dir.hpp"
 #include "trajectory/poses/navigation_solution.hpp"
 #include "trajectory/poses/pose_trajectory_io.hpp"
 
 #include "io/error.hpp"
-#include "test_data.hpp"
+#include "support/data.hpp"
 
 #include <gtest/gtest.h>
 
@@ -31,18 +32,8 @@ constexpr double kDeg = kPi / 180.0;
 
 class TrajectoryIo : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("georeg_trajio_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(path(name), std::ios::binary) << text;
-    return path(name);
-  }
+  std::string path(const std::string& name) const { return dir_.file(name); }
+  std::string write(const std::string& name, const std::string& text) const { return dir_.write(name, text); }
   static std::string slurp(const std::string& p) {
     std::ifstream in(p);
     std::stringstream ss;
@@ -60,7 +51,7 @@ class TrajectoryIo : public ::testing::Test {
     ADD_FAILURE() << "expected io::InputError";
     return "";
   }
-  fs::path dir_;
+  georeg::test::ScratchDir dir_;
 };
 
 gt::WorldFrame local_enu() {
@@ -424,7 +415,7 @@ TEST_F(TrajectoryIo, MalformedFilesNameFileLineAndExpectation) {
 TEST_F(TrajectoryIo, FailedWriteLeavesNothing) {
   const gt::PoseTrajectory t = random_trajectory(gt::WorldFrame{}, Eigen::Vector3d::Zero(), 3);
   EXPECT_THROW(gt::write_trajectory(path("no/such/dir/t.tum"), t), georeg::io::InputError);
-  EXPECT_TRUE(fs::is_empty(dir_));
+  EXPECT_TRUE(dir_.entries() == 0);
 }
 
 // --- real data -----------------------------------------------------------------------------------
@@ -457,10 +448,10 @@ TEST(TrajectoryIoReal, Comma2k19ReferenceAndFixes) {
   EXPECT_NEAR(g0.lat_deg(), 37.7209977, 1e-9);
   EXPECT_NEAR(g0.height_m, 33.37, 1e-6);
   // The reference survives a CSV round trip (written in the local ENU at its start).
-  const std::string out = (fs::temp_directory_path() / ("georeg_c2k_" + std::to_string(::getpid()) + ".csv")).string();
+  const georeg::test::ScratchDir scratch;
+  const std::string out = scratch.file("comma2k19.csv");
   gt::write_trajectory(out, ref);
   const gt::PoseTrajectory back = gt::to_world_frame(gt::read_trajectory(out), ref.world);
-  fs::remove(out);
   for (std::size_t i = 0; i < ref.size(); ++i) {
     EXPECT_LT((back.T_world_body[i].translation() - ref.T_world_body[i].translation()).norm(), 1e-8);
     EXPECT_LT((back.T_world_body[i].linear() - ref.T_world_body[i].linear()).norm(), 1e-12);

@@ -3,8 +3,9 @@
 // the stated statistics; GNSS outages, outliers, latency and lever arms are where the truth says;
 // runs are reproducible from the seed; the files read back through the example column maps.
 
+#include "support/scratch_dir.hpp"
 #include "io/sensor_csv.hpp"
-#include "test_data.hpp"
+#include "support/data.hpp"
 #include "pipeline/simulation/simulate.hpp"
 
 #include <gtest/gtest.h>
@@ -463,8 +464,8 @@ TEST(SimulateDrive, FilesReadBackThroughTheExampleMaps) {
   o.imu.grade = ImuGrade::consumer();
   o.gnss.num_outliers = 2;
   const SimulatedDrive d = simulate_drive(o);
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "georeg_test_simulate";
-  std::filesystem::remove_all(dir);
+  const georeg::test::ScratchDir scratch;
+  const std::filesystem::path dir = scratch.path() / "drive";
   write_simulated_drive(dir.string(), d);
   const std::string examples = georeg::test::repo_test_path("../../examples/");
 

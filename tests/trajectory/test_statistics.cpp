@@ -1,6 +1,7 @@
 // Distributions (normal, Student-t, incomplete beta) against closed forms and table values, the
 // coverage of the confidence intervals by Monte Carlo, and the interval reduction on exact data.
 
+#include "support/scratch_dir.hpp"
 #include "core/distributions.hpp"
 #include "trajectory/time/interval_statistics.hpp"
 
@@ -114,7 +115,8 @@ TEST(IntervalStatistics, ExactValuesWeightsGapsAndBadInput) {
   bad.interval_s = 0.0;
   EXPECT_THROW(reduce_by_interval("speed", t, v, {}, bad), std::invalid_argument);
 
-  const std::string path = (std::filesystem::temp_directory_path() / "georeg_intervals.csv").string();
+  const georeg::test::ScratchDir scratch;
+  const std::string path = scratch.file("intervals.csv");
   write_interval_csv(path, r);
   std::ifstream in(path);
   std::string header, row;
@@ -122,7 +124,6 @@ TEST(IntervalStatistics, ExactValuesWeightsGapsAndBadInput) {
   std::getline(in, row);
   EXPECT_EQ(header.rfind("t_begin_s,t_end_s,count,mean,weighted_mean,median", 0), 0u);
   EXPECT_EQ(row.rfind("0,1,3,3,3.75,2,1,6,", 0), 0u) << row;
-  std::filesystem::remove(path);
 }
 
 TEST(Distributions, ChiSquareMatchesClosedFormsAndTables) {

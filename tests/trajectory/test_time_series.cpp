@@ -4,6 +4,8 @@
 // (including a Monte Carlo check of the stated sigma), the .npy reader, and the comma2k19 CAN
 // speed stream as real data. Figures that matter are printed.
 
+#include "support/expect_error.hpp"
+#include "support/scratch_dir.hpp"
 #include "trajectory/time/interpolation.hpp"
 #include "trajectory/time/latency.hpp"
 #include "io/npy.hpp"
@@ -11,7 +13,7 @@
 #include "trajectory/time/time_series.hpp"
 
 #include "io/error.hpp"
-#include "test_data.hpp"
+#include "support/data.hpp"
 
 #include <gtest/gtest.h>
 
@@ -33,18 +35,6 @@ namespace gt = georeg::trajectory;
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-/// Runs f and returns the std::invalid_argument message ("" and a failure if none is thrown).
-template <class F>
-std::string invalid_argument_message(F&& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected std::invalid_argument";
-  return "";
-}
 
 /// Rotation angle [rad] between two unit quaternions (q and -q equal).
 double angle_between(const Eigen::Quaterniond& p, const Eigen::Quaterniond& q) {
@@ -69,18 +59,18 @@ TEST(TimeSeries, ValidateNamesStreamAndRecord) {
   for (int i = 0; i < 5; ++i) s.push_back(100.0 + i, Eigen::Vector3d::Constant(i));
   EXPECT_NO_THROW(gt::validate_values(s));
   s.values[3](1) = std::numeric_limits<double>::quiet_NaN();
-  const std::string msg = invalid_argument_message([&] { gt::validate_values(s); });
+  const std::string msg = georeg::test::invalid_argument_message([&] { gt::validate_values(s); });
   EXPECT_NE(msg.find("gnss_pos"), std::string::npos) << msg;
   EXPECT_NE(msg.find("record 3"), std::string::npos) << msg;
   s.values.pop_back();
-  EXPECT_NE(invalid_argument_message([&] { gt::validate_values(s); }).find("5 times but 4 values"),
+  EXPECT_NE(georeg::test::invalid_argument_message([&] { gt::validate_values(s); }).find("5 times but 4 values"),
             std::string::npos);
 
   gt::AttitudeSeries q;
   q.name = "att";
   q.push_back(0.0, Eigen::Quaterniond::Identity());
   q.push_back(1.0, Eigen::Quaterniond(1, 0.1, 0, 0));  // not unit
-  EXPECT_NE(invalid_argument_message([&] { gt::validate_values(q); }).find("record 1"),
+  EXPECT_NE(georeg::test::invalid_argument_message([&] { gt::validate_values(q); }).find("record 1"),
             std::string::npos);
   EXPECT_STREQ(gt::to_string(gt::TimeScale::DeviceBoot), "device_boot");
 }
@@ -125,7 +115,7 @@ TEST(TimeChecks, FindsGapsDuplicatesAndBackwardStepsAtTheirIndices) {
   EXPECT_THROW(opt.validate(), std::invalid_argument);
 
   // require_monotonic stops at the first fault: the duplicate at record 20.
-  const std::string msg = invalid_argument_message([&] { gt::require_monotonic(t, "crafted"); });
+  const std::string msg = georeg::test::invalid_argument_message([&] { gt::require_monotonic(t, "crafted"); });
   EXPECT_NE(msg.find("'crafted'"), std::string::npos) << msg;
   EXPECT_NE(msg.find("record 20"), std::string::npos) << msg;
   EXPECT_NE(msg.find("equal to record 19"), std::string::npos) << msg;
@@ -201,7 +191,7 @@ TEST(Interpolation, OutsideSpanAndGapsFollowTheOptions) {
   const std::vector<double> epochs = {-0.05, 0.05, 0.2, 0.7, 1.25, 1.4};
 
   // Default: outside throws, naming stream and epoch.
-  const std::string msg = invalid_argument_message([&] { gt::interpolate(s, epochs); });
+  const std::string msg = georeg::test::invalid_argument_message([&] { gt::interpolate(s, epochs); });
   EXPECT_NE(msg.find("'odo'"), std::string::npos) << msg;
   EXPECT_NE(msg.find("epoch 0"), std::string::npos) << msg;
 
@@ -222,13 +212,13 @@ TEST(Interpolation, OutsideSpanAndGapsFollowTheOptions) {
   EXPECT_NEAR(out.series.values[4](0), 1.25, 1e-15);
 
   opt.in_gap = gt::RefusePolicy::Throw;
-  EXPECT_NE(invalid_argument_message([&] { gt::interpolate(s, epochs, opt); }).find("epoch 3"),
+  EXPECT_NE(georeg::test::invalid_argument_message([&] { gt::interpolate(s, epochs, opt); }).find("epoch 3"),
             std::string::npos);
 
   // A stream that goes back in time is refused with its record.
   gt::ScalarSeries bad = s;
   bad.t_s[3] = 0.15;
-  EXPECT_NE(invalid_argument_message([&] { gt::interpolate(bad, {0.05}); }).find("record 3"),
+  EXPECT_NE(georeg::test::invalid_argument_message([&] { gt::interpolate(bad, {0.05}); }).find("record 3"),
             std::string::npos);
 }
 
@@ -448,14 +438,14 @@ TEST(Latency, BadInputAndNonConvergence) {
   const Pair p = simulate(SplineSignal(5, 200.0), 0.1, 5);
   gt::ScalarSeries other = p.b;
   other.time_scale = gt::TimeScale::Unix;
-  EXPECT_NE(invalid_argument_message([&] { gt::estimate_latency(p.a, other); }).find("time scales"),
+  EXPECT_NE(georeg::test::invalid_argument_message([&] { gt::estimate_latency(p.a, other); }).find("time scales"),
             std::string::npos);
   gt::LatencyOptions opt;
   opt.max_lag_s = 40.0;  // the 60 s overlap cannot hold a +-40 s window
-  EXPECT_NE(invalid_argument_message([&] { gt::estimate_latency(p.a, p.b, opt); }).find("too short"),
+  EXPECT_NE(georeg::test::invalid_argument_message([&] { gt::estimate_latency(p.a, p.b, opt); }).find("too short"),
             std::string::npos);
   opt.max_lag_s = -1;
-  EXPECT_NE(invalid_argument_message([&] { opt.validate(); }).find("max_lag_s"), std::string::npos);
+  EXPECT_NE(georeg::test::invalid_argument_message([&] { opt.validate(); }).find("max_lag_s"), std::string::npos);
 
   // A delay outside the window: reported, not an exception, and not "converged".
   const Pair far = simulate(SplineSignal(5, 200.0), 0.8, 5);
@@ -466,7 +456,7 @@ TEST(Latency, BadInputAndNonConvergence) {
   // A NaN value is bad input, named with its record.
   gt::ScalarSeries nan_a = p.a;
   nan_a.values[42](0) = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_NE(invalid_argument_message([&] { gt::estimate_latency(nan_a, p.b); }).find("record 42"),
+  EXPECT_NE(georeg::test::invalid_argument_message([&] { gt::estimate_latency(nan_a, p.b); }).find("record 42"),
             std::string::npos);
 
   // Constant streams: no correlation.
@@ -480,9 +470,14 @@ TEST(Latency, BadInputAndNonConvergence) {
 
 namespace {
 
+const georeg::test::ScratchDir& npy_dir() {
+  static const georeg::test::ScratchDir dir;
+  return dir;
+}
+
 std::string write_npy(const std::string& name, const std::string& header_dict,
                       const std::vector<double>& data, int drop_bytes = 0) {
-  const std::string path = ::testing::TempDir() + "/" + name;
+  const std::string path = npy_dir().file(name);
   std::string header = header_dict;
   while ((10 + header.size() + 1) % 64 != 0) header += ' ';
   header += '\n';
@@ -542,10 +537,9 @@ TEST(Npy, ReadsFloat64InBothOrdersAndRefusesTheRest) {
                                 {1, 2, 3}, 5))
                 .find("19 data bytes; shape needs 24"),
             std::string::npos);
-  const std::string garbage = ::testing::TempDir() + "/garbage.npy";
-  std::ofstream(garbage, std::ios::binary) << "PK\x03\x04 not numpy";
+  const std::string garbage = npy_dir().write("garbage.npy", "PK\x03\x04 not numpy");
   EXPECT_NE(npy_error(garbage).find("not a .npy file"), std::string::npos);
-  EXPECT_NE(npy_error(::testing::TempDir() + "/missing.npy").find("cannot open"), std::string::npos);
+  EXPECT_NE(npy_error(npy_dir().file("missing.npy")).find("cannot open"), std::string::npos);
 }
 
 // ------------------------------------------------------------------------ comma2k19 (real) ---

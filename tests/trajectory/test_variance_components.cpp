@@ -2,6 +2,7 @@
 // noise of a sensor finds the right factor, on a linear model where the answer is exact in
 // expectation and on simulated drives through the INS filter, and adaptation restores the tests.
 
+#include "support/expect_error.hpp"
 #include "core/distributions.hpp"
 #include "trajectory/ins/ins_filter.hpp"
 #include "pipeline/simulation/ins_simulation.hpp"
@@ -107,7 +108,7 @@ TEST(VarianceComponents, AdaptationRestoresTheGlobalTestRate) {
 TEST(VarianceComponents, OptionsAreChecked) {
   VarianceComponentOptions o;
   o.window_s = 0.0;
-  EXPECT_NE(o.validate().find("window_s"), std::string::npos);
+  EXPECT_NE(georeg::test::invalid_argument_message([&] { o.validate(); }).find("window_s"), std::string::npos);
   EXPECT_THROW(VarianceComponentEstimator{o}, std::invalid_argument);
   InsOptions ins;
   ins.variance_components.alpha = 1.5;

@@ -1,5 +1,6 @@
 #include "trajectory/estimation/variance_components.hpp"
 
+#include "core/options.hpp"
 #include "io/atomic_file.hpp"
 #include "core/distributions.hpp"
 #include "io/text_parse.hpp"
@@ -21,19 +22,16 @@ const char* to_string(ObservationGroup group) {
   return "?";
 }
 
-std::string VarianceComponentOptions::validate() const {
-  if (!(window_s > 0.0) || !std::isfinite(window_s)) return "window_s must be finite and > 0 [s]";
-  if (!(min_redundancy > 0.0) || !std::isfinite(min_redundancy)) return "min_redundancy must be finite and > 0";
-  if (!(alpha > 0.0 && alpha < 1.0)) return "alpha must lie in (0, 1)";
-  if (!(max_factor >= 1.0) || !std::isfinite(max_factor)) return "max_factor must be finite and >= 1";
-  return {};
+void VarianceComponentOptions::validate() const {
+  if (!(window_s > 0.0) || !std::isfinite(window_s)) throw std::invalid_argument("window_s must be finite and > 0 [s]");
+  if (!(min_redundancy > 0.0) || !std::isfinite(min_redundancy)) throw std::invalid_argument("min_redundancy must be finite and > 0");
+  if (!(alpha > 0.0 && alpha < 1.0)) throw std::invalid_argument("alpha must lie in (0, 1)");
+  if (!(max_factor >= 1.0) || !std::isfinite(max_factor)) throw std::invalid_argument("max_factor must be finite and >= 1");
 }
 
 VarianceComponentEstimator::VarianceComponentEstimator(const VarianceComponentOptions& options)
     : options_(options) {
-  if (const std::string why = options.validate(); !why.empty()) {
-    throw std::invalid_argument("VarianceComponentOptions." + why);
-  }
+  validate_as("VarianceComponentOptions", options);
   factor_.fill(1.0);
 }
 

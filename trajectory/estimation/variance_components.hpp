@@ -46,7 +46,7 @@ struct VarianceComponentOptions {
   double min_redundancy = 5.0;    ///< a group with less redundancy in a window is not estimated
   double alpha = 0.01;            ///< two-sided test of sigma0^2 = 1
   double max_factor = 100.0;      ///< clamp of the applied variance factor (and its inverse)
-  std::string validate() const;   ///< empty if valid, else the bad field and why
+  void validate() const;  ///< throws std::invalid_argument naming the bad field
 };
 
 /// One group's estimate over one window.

@@ -1,5 +1,6 @@
 #include "trajectory/ins/ins_filter.hpp"
 
+#include "core/options.hpp"
 #include "core/so3.hpp"
 #include "trajectory/poses/navigation_solution.hpp"
 
@@ -626,8 +627,7 @@ void InsOptions::validate() const {
   require_positive(max_covariance_step_s, "max_covariance_step");
   require_positive(alignment_window_s, "alignment_window");
   require_positive(alignment_min_speed_mps, "alignment_min_speed");
-  if (const std::string why = variance_components.validate(); !why.empty())
-    throw std::invalid_argument("ins options: variance_components." + why);
+  validate_as("ins options: variance_components", variance_components);
   if (!(system_noise_inflation >= 1.0))
     throw std::invalid_argument("ins options: system_noise_inflation must be >= 1");
   if (!gyro_bias.allFinite() || !accel_bias.allFinite() || !gnss_lever_arm_m.allFinite() ||

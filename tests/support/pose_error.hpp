@@ -1,29 +1,15 @@
 #pragma once
-// Helpers shared by the registration tests: pose errors, seeded random perturbations, medians.
+// Pose errors against a reference (degrees, metres) and the seeded start perturbations the
+// registration tests draw.
+
+#include "core/constants.hpp"
 
 #include <Eigen/Geometry>
 
-#include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <random>
-#include <string>
-#include <vector>
 
 namespace georeg::test {
-
-/// GEOREG_LONG_TESTS=1 runs the issues' full real-data counts instead of the quick defaults.
-inline bool long_tests() {
-  const char* v = std::getenv("GEOREG_LONG_TESTS");
-  return v && std::string(v) == "1";
-}
-
-/// The upper median v[n/2] of the sorted values (0 for none): for timings and success figures.
-inline double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 struct PoseError {
   double rotation_deg;
@@ -33,7 +19,7 @@ struct PoseError {
 /// Error of `estimate` against `reference`: angle and translation of reference^-1 * estimate.
 inline PoseError pose_error(const Eigen::Isometry3d& estimate, const Eigen::Isometry3d& reference) {
   const Eigen::Isometry3d E = reference.inverse() * estimate;
-  return {Eigen::AngleAxisd(E.linear()).angle() * 180.0 / M_PI, E.translation().norm()};
+  return {Eigen::AngleAxisd(E.linear()).angle() * 180.0 / kPi, E.translation().norm()};
 }
 
 /// A rotation about a uniformly random axis by an angle uniform in [-max_deg, max_deg], and a
@@ -43,7 +29,7 @@ inline Eigen::Isometry3d random_perturbation(std::mt19937& rng, double max_deg, 
   Eigen::Vector3d axis(u(rng), u(rng), u(rng));
   while (axis.norm() < 1e-3) axis = Eigen::Vector3d(u(rng), u(rng), u(rng));
   Eigen::Isometry3d P = Eigen::Isometry3d::Identity();
-  P.linear() = Eigen::AngleAxisd(u(rng) * max_deg * M_PI / 180.0, axis.normalized()).toRotationMatrix();
+  P.linear() = Eigen::AngleAxisd(u(rng) * max_deg * kPi / 180.0, axis.normalized()).toRotationMatrix();
   P.translation() = Eigen::Vector3d(u(rng), u(rng), u(rng)) * max_m;
   return P;
 }
@@ -53,7 +39,7 @@ inline Eigen::Isometry3d fixed_perturbation(std::mt19937& rng, double deg, doubl
   std::normal_distribution<double> n(0.0, 1.0);
   Eigen::Vector3d axis(n(rng), n(rng), n(rng)), dir(n(rng), n(rng), n(rng));
   Eigen::Isometry3d P = Eigen::Isometry3d::Identity();
-  P.linear() = Eigen::AngleAxisd(deg * M_PI / 180.0, axis.normalized()).toRotationMatrix();
+  P.linear() = Eigen::AngleAxisd(deg * kPi / 180.0, axis.normalized()).toRotationMatrix();
   P.translation() = dir.normalized() * m;
   return P;
 }
