@@ -5,6 +5,7 @@
 
 #include "apps/commands.hpp"
 
+#include "core/constants.hpp"
 #include "io/error.hpp"
 #include "io/point_cloud_io.hpp"
 #include "io/text_parse.hpp"
@@ -164,8 +165,8 @@ int run_georef(const GeorefArgs& a) {
     std::printf("  trajectory_sigma_vertical_m: %s %s\n", fmt(s.sigma_vertical_min_m, 4).c_str(),
                 fmt(s.sigma_vertical_max_m, 4).c_str());
     if (std::isfinite(s.sigma_attitude_max_rad))
-      std::printf("  trajectory_sigma_attitude_deg: %s %s\n", fmt(s.sigma_attitude_min_rad * 180.0 / M_PI, 4).c_str(),
-                  fmt(s.sigma_attitude_max_rad * 180.0 / M_PI, 4).c_str());
+      std::printf("  trajectory_sigma_attitude_deg: %s %s\n", fmt(s.sigma_attitude_min_rad * 180.0 / kPi, 4).c_str(),
+                  fmt(s.sigma_attitude_max_rad * 180.0 / kPi, 4).c_str());
   }
   std::printf("  speed: %.1f M points/s per thread (transform), %d thread%s\n", s.points_per_s_per_thread / 1e6, a.threads,
               a.threads == 1 ? "" : "s");

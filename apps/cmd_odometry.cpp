@@ -8,6 +8,7 @@
 // lever arm / boresight belongs to `georeg georef`.
 
 #include "apps/commands.hpp"
+#include "core/constants.hpp"
 #include "core/options.hpp"
 
 #include "io/error.hpp"
@@ -113,7 +114,7 @@ std::vector<reg::PoseGraphPrior> priors_at(const gt::PoseTrajectory& traj, const
                                .toRotationMatrix();
     const std::size_t near = w < 0.5 ? i0 : i1;
     Eigen::Vector3d sp = Eigen::Vector3d::Constant(a.prior_sigma_m);
-    Eigen::Vector3d sr = Eigen::Vector3d::Constant(a.prior_sigma_deg * M_PI / 180.0);
+    Eigen::Vector3d sr = Eigen::Vector3d::Constant(a.prior_sigma_deg * kPi / 180.0);
     if (!traj.sigma_position_m.empty() && traj.sigma_position_m[near].allFinite()) sp = traj.sigma_position_m[near];
     if (!traj.sigma_attitude_rad.empty() && traj.sigma_attitude_rad[near].allFinite()) sr = traj.sigma_attitude_rad[near];
     if (!traj.has_attitude) sr = Eigen::Vector3d::Constant(1.0);

@@ -1,5 +1,6 @@
 #include "apps/commands.hpp"
 
+#include "core/constants.hpp"
 #include "core/options.hpp"
 #include "io/error.hpp"
 #include "io/matrix_text.hpp"
@@ -100,12 +101,10 @@ int run_register(RegisterArgs& a) {
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("--search: ") + e.what());
   }
-  if (a.optimizer == "gn") {
-    a.options.optimizer = registration::Optimizer::GaussNewton;
-  } else if (a.optimizer == "lm") {
-    a.options.optimizer = registration::Optimizer::LevenbergMarquardt;
-  } else {
-    throw std::invalid_argument("--optimizer: unknown optimizer '" + a.optimizer + "' (expected gn or lm)");
+  try {
+    a.options.optimizer = registration::parse_optimizer(a.optimizer);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--optimizer: ") + e.what());
   }
   validate_as("options", a.options);
   if (a.coarse != "none" && a.coarse != "fpfh" && a.coarse != "targets") {
@@ -208,10 +207,10 @@ int run_register(RegisterArgs& a) {
   }
 
   if (!a.quiet) {
-    std::cout << "georeg register (" << registration::method_name(a.options.method) << "): "
+    std::cout << "georeg register (" << registration::to_string(a.options.method) << "): "
               << result.brief_report() << "\n";
     const Eigen::Vector3d t = result.T_target_source.translation();
-    const double angle_deg = Eigen::AngleAxisd(result.T_target_source.linear()).angle() * 180.0 / M_PI;
+    const double angle_deg = Eigen::AngleAxisd(result.T_target_source.linear()).angle() * 180.0 / kPi;
     std::printf("  T_target_source: rotation %.4f deg, translation (%.4f, %.4f, %.4f) m\n", angle_deg,
                 t.x(), t.y(), t.z());
     double total = 0.0;

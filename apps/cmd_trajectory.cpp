@@ -4,6 +4,7 @@
 // (apps/cmd_trajectory_evaluate.cpp).
 
 #include "apps/commands.hpp"
+#include "core/constants.hpp"
 #include "pipeline/planar_run.hpp"
 #include "pipeline/trajectory_config.hpp"
 #include "trajectory/ins/ins_output.hpp"
@@ -127,14 +128,14 @@ int run_trajectory(const TrajectoryArgs& a) {
     std::printf("  %-14s %6zu updates, global test failed %zu, observations excluded %zu, system noise inflated %zu\n",
                 sensor.c_str(), k.updates, k.failed, k.excluded, k.inflated);
   std::printf("  final sigma: position %.3f %.3f %.3f m, heading %.3f deg\n", sd(ins::kPos), sd(ins::kPos + 1), sd(ins::kPos + 2),
-              sd(ins::kAtt + 2) * 180.0 / M_PI);
+              sd(ins::kAtt + 2) * 180.0 / kPi);
   std::printf("  GNSS lever arm %.3f %.3f %.3f m (+- %.3f %.3f %.3f), latency %.3f +- %.3f s (prior from %s)\n",
               n.gnss_lever_arm.x(), n.gnss_lever_arm.y(), n.gnss_lever_arm.z(), sd(ins::kLeverArm), sd(ins::kLeverArm + 1),
               sd(ins::kLeverArm + 2), n.gnss_latency_s, sd(ins::kGnssLatency), c.latency_source.c_str());
   std::printf("  odometer scale error %.5f +- %.5f, mounting pitch %.2f +- %.2f yaw %.2f +- %.2f deg, gyro bias %.5f "
               "%.5f %.5f rad/s\n",
-              n.odometer_scale_error, sd(ins::kOdoScale), n.mount_pitch_yaw.x() * 180.0 / M_PI,
-              sd(ins::kMount) * 180.0 / M_PI, n.mount_pitch_yaw.y() * 180.0 / M_PI, sd(ins::kMount + 1) * 180.0 / M_PI,
+              n.odometer_scale_error, sd(ins::kOdoScale), n.mount_pitch_yaw.x() * 180.0 / kPi,
+              sd(ins::kMount) * 180.0 / kPi, n.mount_pitch_yaw.y() * 180.0 / kPi, sd(ins::kMount + 1) * 180.0 / kPi,
               n.gyro_bias.x(), n.gyro_bias.y(), n.gyro_bias.z());
   if (!s.variance_components.empty()) {
     const std::string vce_log = std::filesystem::path(a.out).replace_extension(".variance.csv").string();

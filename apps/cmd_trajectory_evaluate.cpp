@@ -3,6 +3,7 @@
 
 #include "apps/commands.hpp"
 
+#include "core/constants.hpp"
 #include "io/error.hpp"
 #include "io/text_parse.hpp"
 #include "pipeline/registration_report.hpp"
@@ -152,7 +153,7 @@ int evaluate(const EvaluateArgs& a) {
   parse_rpe_delta(a.rpe_delta, o);
   if (!a.ref_lever_m.empty()) o.T_est_ref_body.translation() = Eigen::Vector3d(a.ref_lever_m.data());
   if (!a.ref_boresight_deg.empty()) {  // roll, pitch, yaw: R = Rz(yaw) Ry(pitch) Rx(roll), body axes
-    const double d = M_PI / 180.0;
+    const double d = kPi / 180.0;
     o.T_est_ref_body.linear() = (Eigen::AngleAxisd(a.ref_boresight_deg[2] * d, Eigen::Vector3d::UnitZ()) *
                                  Eigen::AngleAxisd(a.ref_boresight_deg[1] * d, Eigen::Vector3d::UnitY()) *
                                  Eigen::AngleAxisd(a.ref_boresight_deg[0] * d, Eigen::Vector3d::UnitX()))

@@ -23,6 +23,7 @@
 
 #include "bench/median.hpp"
 #include "bench/peer_coarse.hpp"
+#include "core/constants.hpp"
 #include "io/matrix_text.hpp"
 #include "io/point_cloud_io.hpp"
 #include "registration/coarse/coarse_registration.hpp"
@@ -190,7 +191,7 @@ struct PoseError {
 
 PoseError pose_error(const Eigen::Isometry3d& T, const Eigen::Isometry3d& T_ref) {
   const Eigen::Isometry3d d = T_ref.inverse() * T;
-  return {Eigen::AngleAxisd(d.linear()).angle() * 180.0 / M_PI, d.translation().norm()};
+  return {Eigen::AngleAxisd(d.linear()).angle() * 180.0 / kPi, d.translation().norm()};
 }
 
 /// The fine stage of coarse_to_fine from a coarse estimate T0: the source moved by T0 (so the

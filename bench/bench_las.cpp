@@ -21,6 +21,7 @@
 //                         [--runs N] [--tmpdir DIR]      (counts accept 1e7 notation)
 
 #include "io/las.hpp"
+#include "core/constants.hpp"
 #include "io/pcd.hpp"
 #include "io/point_cloud.hpp"
 #include "pipeline/georeference.hpp"
@@ -299,8 +300,8 @@ georeg::trajectory::PoseTrajectory make_trajectory(double t0, double t1) {
   const int n = static_cast<int>(std::ceil((t1 - t0) * 200.0)) + 3;
   for (int k = 0; k < n; ++k) {
     const double t = t0 - 0.005 + k / 200.0, s = t - t0;
-    const double yaw = 0.05 * std::sin(0.2 * s), roll = 0.01 * std::sin(2 * M_PI * 1.3 * s),
-                 pitch = 0.005 * std::sin(2 * M_PI * 0.7 * s);
+    const double yaw = 0.05 * std::sin(0.2 * s), roll = 0.01 * std::sin(2 * kPi * 1.3 * s),
+                 pitch = 0.005 * std::sin(2 * kPi * 0.7 * s);
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
                   Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX())).toRotationMatrix();
@@ -323,8 +324,8 @@ std::vector<georeg::io::PointCloud> make_sweeps(std::uint64_t total, double t0) 
     c.points.resize(n), c.time.resize(n), c.intensity.resize(n);
     for (std::size_t k = 0; k < n; ++k) {
       const int col = static_cast<int>(k / kBeams), beam = static_cast<int>(k % kBeams);
-      const double az = -2 * M_PI * col / kColumns;  // clockwise spin
-      const double el = (-24.9 + 26.9 * beam / (kBeams - 1)) * M_PI / 180.0;
+      const double az = -2 * kPi * col / kColumns;  // clockwise spin
+      const double el = (-24.9 + 26.9 * beam / (kBeams - 1)) * kPi / 180.0;
       const std::uint64_t r = splitmix64(made + k);
       double range = el < -0.03 ? std::min(1.9 / std::sin(-el), 80.0) : 12.0 + 6.0 * std::sin(3.0 * az);
       range += static_cast<double>(r & 0xFFFF) * (0.02 / 65536.0);

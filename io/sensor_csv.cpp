@@ -1,5 +1,6 @@
 #include "io/sensor_csv.hpp"
 
+#include "core/constants.hpp"
 #include "io/error.hpp"
 #include "io/file_buffer.hpp"
 #include "io/text_parse.hpp"
@@ -17,8 +18,6 @@ namespace georeg::io {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 constexpr double kStandardGravity = 9.80665;  // m/s^2, the CGPM value "g" means in accelerometer specs
 
 // A unit label at the edge, the factor that takes it to SI, and the SI label it becomes.
@@ -29,16 +28,16 @@ struct Unit {
 };
 
 constexpr Unit kTimeUnits[] = {{"s", 1.0, "s"}, {"ms", 1e-3, "s"}, {"us", 1e-6, "s"}, {"ns", 1e-9, "s"}};
-constexpr Unit kRateUnits[] = {{"rad/s", 1.0, "rad/s"}, {"deg/s", kDeg, "rad/s"}, {"deg/h", kDeg / 3600.0, "rad/s"}};
-constexpr Unit kAngleUnits[] = {{"rad", 1.0, "rad"}, {"deg", kDeg, "rad"}};
+constexpr Unit kRateUnits[] = {{"rad/s", 1.0, "rad/s"}, {"deg/s", kRadPerDeg, "rad/s"}, {"deg/h", kRadPerDeg / 3600.0, "rad/s"}};
+constexpr Unit kAngleUnits[] = {{"rad", 1.0, "rad"}, {"deg", kRadPerDeg, "rad"}};
 constexpr Unit kAccelUnits[] = {{"m/s^2", 1.0, "m/s^2"}, {"g", kStandardGravity, "m/s^2"}};
 constexpr Unit kSpeedUnits[] = {{"m/s", 1.0, "m/s"}, {"km/h", 1.0 / 3.6, "m/s"}};
 // Any other scalar (wheel speeds, steering angle, magnetometer, ...): the small table of units
 // the shared data and typical loggers use.
 constexpr Unit kScalarUnits[] = {{"1", 1.0, "1"},         {"m", 1.0, "m"},         {"s", 1.0, "s"},
                                  {"m/s", 1.0, "m/s"},     {"km/h", 1.0 / 3.6, "m/s"}, {"m/s^2", 1.0, "m/s^2"},
-                                 {"g", kStandardGravity, "m/s^2"}, {"rad", 1.0, "rad"}, {"deg", kDeg, "rad"},
-                                 {"rad/s", 1.0, "rad/s"}, {"deg/s", kDeg, "rad/s"}, {"deg/h", kDeg / 3600.0, "rad/s"},
+                                 {"g", kStandardGravity, "m/s^2"}, {"rad", 1.0, "rad"}, {"deg", kRadPerDeg, "rad"},
+                                 {"rad/s", 1.0, "rad/s"}, {"deg/s", kRadPerDeg, "rad/s"}, {"deg/h", kRadPerDeg / 3600.0, "rad/s"},
                                  {"T", 1.0, "T"},         {"uT", 1e-6, "T"}};
 
 template <std::size_t N>

@@ -1,5 +1,6 @@
 #include "pipeline/demo.hpp"
 
+#include "core/constants.hpp"
 #include "io/atomic_file.hpp"
 #include "io/error.hpp"
 #include "io/matrix_text.hpp"
@@ -34,7 +35,7 @@ struct PoseError {
 
 PoseError pose_error(const Eigen::Isometry3d& estimate, const Eigen::Isometry3d& reference) {
   const Eigen::Isometry3d E = reference.inverse() * estimate;
-  return {Eigen::AngleAxisd(E.linear()).angle() * 180.0 / M_PI, E.translation().norm()};
+  return {Eigen::AngleAxisd(E.linear()).angle() * 180.0 / kPi, E.translation().norm()};
 }
 
 double total_ms(const reg::RegistrationResult& r) {
@@ -115,7 +116,7 @@ static void trajectory_section(const DemoOptions& options, nlohmann::json& repor
                           {"observations_excluded", excluded},
                           {"gnss_latency_s", n.gnss_latency_s},
                           {"odometer_scale_error", n.odometer_scale_error},
-                          {"mount_pitch_deg", n.mount_pitch_yaw.x() * 180.0 / M_PI}};
+                          {"mount_pitch_deg", n.mount_pitch_yaw.x() * 180.0 / kPi}};
   md << "\n## Trajectory\n\nThe 3-D INS/GNSS/odometer filter and RTS smoother on the real comma2k19 drive "
         "(phone IMU, CAN speed, u-blox fixes; `examples/comma2k19.yaml`), against the dataset's fused "
         "camera reference: horizontal RMS "
@@ -124,7 +125,7 @@ static void trajectory_section(const DemoOptions& options, nlohmann::json& repor
      << " tested updates, " << failed << " failed the global test, " << excluded
      << " observations excluded by data snooping. Estimated from the sensors: GNSS latency "
      << fmt("%.3f", n.gnss_latency_s) << " s, odometer scale error " << fmt("%.2f", 100.0 * n.odometer_scale_error)
-     << " %, device pitch in the car " << fmt("%.1f", n.mount_pitch_yaw.x() * 180.0 / M_PI) << " deg.\n";
+     << " %, device pitch in the car " << fmt("%.1f", n.mount_pitch_yaw.x() * 180.0 / kPi) << " deg.\n";
   progress("trajectory: horizontal RMS " + fmt("%.2f", m.ate_h_rms_m) + " m vs the comma2k19 reference");
 }
 
@@ -160,17 +161,17 @@ std::string run_demo(const DemoOptions& options, const std::function<void(const 
     opt.threads = options.threads;
     const reg::RegistrationResult r = reg::register_clouds(source, target, Eigen::Isometry3d::Identity(), opt);
     const PoseError e = pose_error(r.T_target_source, reference);
-    const double sr = std::sqrt(r.covariance.topLeftCorner<3, 3>().trace()) * 180.0 / M_PI;
+    const double sr = std::sqrt(r.covariance.topLeftCorner<3, 3>().trace()) * 180.0 / kPi;
     const double st = std::sqrt(r.covariance.bottomRightCorner<3, 3>().trace()) * 1000.0;
     nlohmann::json j = registration_json(r, opt);
     j["rotation_error_deg"] = e.rotation_deg;
     j["translation_error_m"] = e.translation_m;
-    report["methods"][reg::method_name(m)] = j;
-    md << "| " << reg::method_name(m) << " | " << (r.converged ? "yes" : "no") << " | " << r.iterations << " | "
+    report["methods"][reg::to_string(m)] = j;
+    md << "| " << reg::to_string(m) << " | " << (r.converged ? "yes" : "no") << " | " << r.iterations << " | "
        << fmt("%.3f", e.rotation_deg) << " | " << fmt("%.4f", e.translation_m) << " | " << fmt("%.4f", sr) << " | "
        << fmt("%.2f", st) << " | " << fmt("%.3f", r.fitness) << " | " << fmt("%.3f", r.inlier_rmse) << " | "
        << fmt("%.1f", total_ms(r)) << " |\n";
-    progress(std::string(reg::method_name(m)) + ": " + r.brief_report());
+    progress(std::string(reg::to_string(m)) + ": " + r.brief_report());
   }
   md << "\nsigma: square root of the trace of the rotation / translation block of the a posteriori "
         "covariance (sigma0^2 H^-1). It describes the noise of the fit, not the bias of a wrong match.\n";
@@ -182,7 +183,7 @@ std::string run_demo(const DemoOptions& options, const std::function<void(const 
   for (int k = 0; k < options.random_starts; ++k) {
     const Eigen::Vector3d axis = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
     Eigen::Isometry3d P = Eigen::Isometry3d::Identity();
-    P.linear() = Eigen::AngleAxisd(u(rng) * 30.0 * M_PI / 180.0, axis).toRotationMatrix();
+    P.linear() = Eigen::AngleAxisd(u(rng) * 30.0 * kPi / 180.0, axis).toRotationMatrix();
     P.translation() = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 5.0;
     reg::RegistrationOptions opt;
     opt.threads = options.threads;

@@ -1,5 +1,6 @@
 #include "pipeline/georeference.hpp"
 
+#include "core/constants.hpp"
 #include "io/error.hpp"
 #include "io/las.hpp"
 #include "registration/search/voxel_hash.hpp"
@@ -24,7 +25,6 @@ namespace tj = georeg::trajectory;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2.0 * kPi;
 
 std::string num(double v) {

@@ -1,5 +1,6 @@
 #include "pipeline/planar_run.hpp"
 
+#include "core/constants.hpp"
 #include "trajectory/estimation/update_test_log.hpp"
 
 #include <algorithm>
@@ -101,8 +102,8 @@ PlanarRun run_planar(const TrajectoryConfig& c, tj::PlanarModelKind kind, bool s
     const Eigen::Vector2d p = model.position(x);
     row.position_m = Eigen::Vector3d(p.x(), p.y(), fix_height(e.t_s));
     const double h = model.heading(x), v = model.speed(x);
-    row.rph_rad = Eigen::Vector3d(0.0, 0.0, std::remainder(0.5 * M_PI - h, 2.0 * M_PI));
-    if (row.rph_rad.z() < 0.0) row.rph_rad.z() += 2.0 * M_PI;
+    row.rph_rad = Eigen::Vector3d(0.0, 0.0, std::remainder(0.5 * kPi - h, 2.0 * kPi));
+    if (row.rph_rad.z() < 0.0) row.rph_rad.z() += 2.0 * kPi;
     row.velocity_mps = Eigen::Vector3d(v * std::cos(h), v * std::sin(h), kNaN);
     row.sigma_position_m = Eigen::Vector3d(std::sqrt(P(0, 0)), std::sqrt(P(1, 1)), kNaN);
     run.solution.epochs.push_back(row);

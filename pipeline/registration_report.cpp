@@ -22,7 +22,7 @@ nlohmann::json registration_json(const registration::RegistrationResult& r,
   nlohmann::json j;
   j["T_target_source"] = matrix_json(r.T_target_source.matrix());
   j["converged"] = r.converged;
-  j["termination"] = registration::termination_name(r.termination);
+  j["termination"] = registration::to_string(r.termination);
   j["message"] = r.message;
   j["iterations"] = r.iterations;
   j["fitness"] = r.fitness;
@@ -44,16 +44,16 @@ nlohmann::json registration_json(const registration::RegistrationResult& r,
   timing["total"] = total;
   j["timing_ms"] = timing;
   j["options"] = {
-      {"method", registration::method_name(o.method)},
-      {"optimizer", o.optimizer == registration::Optimizer::GaussNewton ? "gn" : "lm"},
-      {"neighbor_search", registration::neighbor_search_name(o.neighbor_search)},
+      {"method", registration::to_string(o.method)},
+      {"optimizer", registration::to_string(o.optimizer)},
+      {"neighbor_search", registration::to_string(o.neighbor_search)},
       {"pyramid_levels", o.pyramid_levels},
       {"voxel_size", o.voxel_size},
       {"max_correspondence_distance", o.max_correspondence_distance},
       {"initial_gate_factor", o.initial_gate_factor},
       {"num_neighbors", o.num_neighbors},
       {"ndt_resolution", o.ndt_resolution},
-      {"kernel", registration::kernel_name(o.kernel.type)},
+      {"kernel", registration::to_string(o.kernel.type)},
       {"kernel_scale", o.kernel.scale},
       {"max_iterations", o.max_iterations},
       {"threads", o.threads},
@@ -64,7 +64,7 @@ nlohmann::json registration_json(const registration::RegistrationResult& r,
 nlohmann::json coarse_json(const registration::CoarseResult& r, const registration::CoarseOptions& o) {
   nlohmann::json j;
   j["method"] = r.method;
-  j["solver"] = registration::coarse_solver_name(r.solver);
+  j["solver"] = registration::to_string(r.solver);
   j["correspondences"] = r.num_correspondences;
   j["inliers"] = r.inliers.size();
   j["inlier_ratio"] = r.inlier_ratio();

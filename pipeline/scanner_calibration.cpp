@@ -1,5 +1,6 @@
 #include "pipeline/scanner_calibration.hpp"
 
+#include "core/constants.hpp"
 #include "io/atomic_file.hpp"
 #include "io/error.hpp"
 #include "io/file_buffer.hpp"
@@ -14,7 +15,6 @@ namespace georeg::pipeline {
 
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 }  // namespace
 
@@ -55,8 +55,8 @@ ScannerCalibration read_scanner_calibration(const std::string& path) {
   ScannerCalibration c;
   c.lever_arm_m = r.vector3(root, "", "lever_arm_m", true);
   c.lever_arm_sigma_m = non_negative("lever_arm_sigma_m", r.vector3(root, "", "lever_arm_sigma_m", false, zero, true));
-  c.boresight_rpy_rad = r.vector3(root, "", "boresight_deg", true) * kDeg;
-  c.boresight_sigma_rad = non_negative("boresight_sigma_deg", r.vector3(root, "", "boresight_sigma_deg", false, zero, true)) * kDeg;
+  c.boresight_rpy_rad = r.vector3(root, "", "boresight_deg", true) * kRadPerDeg;
+  c.boresight_sigma_rad = non_negative("boresight_sigma_deg", r.vector3(root, "", "boresight_sigma_deg", false, zero, true)) * kRadPerDeg;
   return c;
 }
 
@@ -75,8 +75,8 @@ void write_scanner_calibration(const std::string& path, const ScannerCalibration
   };
   line("lever_arm_m", c.lever_arm_m);
   line("lever_arm_sigma_m", c.lever_arm_sigma_m);
-  line("boresight_deg", c.boresight_rpy_rad / kDeg);
-  line("boresight_sigma_deg", c.boresight_sigma_rad / kDeg);
+  line("boresight_deg", c.boresight_rpy_rad / kRadPerDeg);
+  line("boresight_sigma_deg", c.boresight_sigma_rad / kRadPerDeg);
   io::AtomicFile file(path);
   file.stream() << out;
   file.commit();

@@ -1,5 +1,6 @@
 #include "pipeline/sensor_calibration.hpp"
 
+#include "core/constants.hpp"
 #include "io/atomic_file.hpp"
 #include "trajectory/calibration/baseline_calibration.hpp"
 #include "trajectory/geodesy/geodesy.hpp"
@@ -24,7 +25,7 @@ SensorCalibration calibrate_sensors(const GnssStream& gnss, const tj::ScalarSeri
   for (std::size_t i = 0; i < n; ++i) {
     const tj::Enu p = frame.from_geodetic(tj::Geodetic::from_degrees(gnss.lat_deg[i], gnss.lon_deg[i], gnss.h_m[i]));
     en[i] = p.enu_m.head<2>();
-    course_rad[i] = gnss.course_deg[i] * M_PI / 180.0;
+    course_rad[i] = gnss.course_deg[i] * kPi / 180.0;
   }
   SensorCalibration c;
   const tj::CalibrationEstimate scale = tj::odometer_scale_from_gnss(gnss.t_s, en, odometer_speed_mps, 100.0, 10.0);

@@ -1,5 +1,7 @@
 #include "pipeline/sensor_streams.hpp"
 
+#include "core/constants.hpp"
+#include "core/enum_names.hpp"
 #include "io/error.hpp"
 #include "io/sensor_csv.hpp"
 
@@ -29,25 +31,25 @@ GnssStream read_gnss_stream(const std::string& csv, const std::string& map_path,
     if (s[k] && s[k]->t_s.size() != s[0]->t_s.size())
       throw io::InputError(csv, "", std::string("column '") + names[k] + "' has NaN rows; fixes must be complete");
   }
-  constexpr double kDeg = 180.0 / M_PI;  // the map converted degrees to radians; GnssStream holds degrees
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   GnssStream g;
   g.t_s = s[0]->t_s;
   for (std::size_t i = 0; i < g.t_s.size(); ++i) {
-    g.lat_deg.push_back(s[0]->value[i] * kDeg);
-    g.lon_deg.push_back(s[1]->value[i] * kDeg);
+    g.lat_deg.push_back(s[0]->value[i] * kDegPerRad);
+    g.lon_deg.push_back(s[1]->value[i] * kDegPerRad);
     g.h_m.push_back(s[2]->value[i]);
     g.speed_mps.push_back(s[3] ? s[3]->value[i] : kNaN);
-    g.course_deg.push_back(s[4] ? s[4]->value[i] * kDeg : kNaN);
+    g.course_deg.push_back(s[4] ? s[4]->value[i] * kDegPerRad : kNaN);
   }
   return g;
 }
 
-ImuAxes parse_imu_axes(const std::string& name) {
-  if (name == "flu") return ImuAxes::Flu;
-  if (name == "frd") return ImuAxes::Frd;
-  throw std::invalid_argument("imu axes: unknown '" + name + "' (expected flu or frd)");
-}
+namespace {
+constexpr EnumName<ImuAxes> kImuAxesNames[] = {{ImuAxes::Flu, "flu"}, {ImuAxes::Frd, "frd"}};
+}  // namespace
+
+const char* to_string(ImuAxes axes) { return enum_name(kImuAxesNames, axes); }
+ImuAxes parse_imu_axes(std::string_view name) { return parse_enum(kImuAxesNames, name, "imu axes"); }
 
 std::vector<trajectory::ImuSample> read_imu_stream(const std::string& csv, const std::string& map_path, ImuAxes axes) {
   const io::SensorCsvData data = io::read_sensor_csv(csv, io::load_sensor_csv_map(map_path));

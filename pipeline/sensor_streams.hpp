@@ -8,6 +8,7 @@
 #include "trajectory/time/time_series.hpp"
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace georeg::pipeline {
@@ -23,7 +24,8 @@ GnssStream read_gnss_stream(const std::string& csv, const std::string& map_path,
 /// Axes of an IMU file: georeg's body frame is forward-left-up; forward-right-down files (comma2k19,
 /// many automotive IMUs) are turned into it at this edge (y and z negated).
 enum class ImuAxes { Flu, Frd };
-ImuAxes parse_imu_axes(const std::string& name);
+const char* to_string(ImuAxes axes);  ///< "flu", "frd"
+ImuAxes parse_imu_axes(std::string_view name);
 
 /// IMU samples (the map's gyro x/y/z and accel x/y/z) in the body frame FLU.
 std::vector<trajectory::ImuSample> read_imu_stream(const std::string& csv, const std::string& map_path, ImuAxes axes);

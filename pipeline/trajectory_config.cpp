@@ -67,11 +67,11 @@ std::string expand_env(const std::string& text, const std::string& path) {
 }
 
 tj::TimeScale parse_time_scale(const std::string& s, const io::YamlReader& r, const YAML::Node& n) {
-  if (s == "relative") return tj::TimeScale::Relative;
-  if (s == "unix") return tj::TimeScale::Unix;
-  if (s == "gps_week_seconds") return tj::TimeScale::GpsWeekSeconds;
-  if (s == "device_boot") return tj::TimeScale::DeviceBoot;
-  r.fail(n, "time_scale", "unknown '" + s + "' (expected relative, unix, gps_week_seconds or device_boot)");
+  try {
+    return tj::parse_time_scale(s);
+  } catch (const std::invalid_argument& e) {
+    r.fail(n, "time_scale", e.what());
+  }
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 // coarse-registration tests and georeg_bench_coarse share, so both draw the same starts from the
 // same seeds (std::mt19937; reproducible for one standard library).
 
+#include "core/constants.hpp"
+
 #include <Eigen/Geometry>
 
 #include <cmath>
@@ -29,9 +31,9 @@ inline Eigen::Isometry3d random_rigid_so3(std::mt19937& rng, double max_m) {
 inline Eigen::Isometry3d random_vehicle_pose(std::mt19937& rng, double tilt_deg, double max_m) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::normal_distribution<double> n(0.0, 1.0);
-  const double d2r = M_PI / 180.0;
+  const double d2r = kPi / 180.0;
   Eigen::Isometry3d P = Eigen::Isometry3d::Identity();
-  P.linear() = (Eigen::AngleAxisd(u(rng) * M_PI, Eigen::Vector3d::UnitZ()) *
+  P.linear() = (Eigen::AngleAxisd(u(rng) * kPi, Eigen::Vector3d::UnitZ()) *
                 Eigen::AngleAxisd(u(rng) * tilt_deg * d2r, Eigen::Vector3d::UnitY()) *
                 Eigen::AngleAxisd(u(rng) * tilt_deg * d2r, Eigen::Vector3d::UnitX()))
                    .toRotationMatrix();

@@ -1,5 +1,7 @@
 #include "pipeline/simulation/scene.hpp"
 
+#include "core/enum_names.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -34,18 +36,19 @@ bool clip(const Eigen::AlignedBox3d& box, const Ray& ray, double& t_enter, doubl
 
 }  // namespace
 
-const char* to_string(SurfaceClass surface) {
-  switch (surface) {
-    case SurfaceClass::Ground: return "ground";
-    case SurfaceClass::Facade: return "facade";
-    case SurfaceClass::Pole: return "pole";
-    case SurfaceClass::Car: return "car";
-    case SurfaceClass::SphereTarget: return "sphere_target";
-    case SurfaceClass::CheckerboardTarget: return "checkerboard_target";
-    case SurfaceClass::Other: return "other";
-  }
-  return "other";
-}
+namespace {
+constexpr EnumName<SurfaceClass> kSurfaceClassNames[] = {
+    {SurfaceClass::Ground, "ground"},
+    {SurfaceClass::Facade, "facade"},
+    {SurfaceClass::Pole, "pole"},
+    {SurfaceClass::Car, "car"},
+    {SurfaceClass::SphereTarget, "sphere_target"},
+    {SurfaceClass::CheckerboardTarget, "checkerboard_target"},
+    {SurfaceClass::Other, "other"},
+};
+}  // namespace
+
+const char* to_string(SurfaceClass value) { return enum_name(kSurfaceClassNames, value); }
 
 void GridOptions::validate() const {
   if (!(cells_per_primitive > 0.0) || !std::isfinite(cells_per_primitive))

@@ -1,5 +1,6 @@
 #include "pipeline/simulation/simulate.hpp"
 
+#include "core/constants.hpp"
 #include "io/atomic_file.hpp"
 #include "io/error.hpp"
 #include "io/text_parse.hpp"
@@ -46,8 +47,6 @@ SimulatedDrive simulate_drive(const SimulationOptions& options) {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegPerRad = 180.0 / kPi;
 constexpr std::size_t kFlushBytes = 1 << 20;
 
 /// A CSV written row by row through an AtomicFile, buffered.

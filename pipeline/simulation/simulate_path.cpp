@@ -1,5 +1,8 @@
 #include "pipeline/simulation/simulate_path.hpp"
 
+#include "core/constants.hpp"
+#include "core/enum_names.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -12,7 +15,6 @@ namespace georeg::simulation {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 /// First zero of the Bessel function J_0: the figure-eight heading amplitude that closes the curve.
 constexpr double kBesselJ0Zero = 2.404825557695773;
 /// Quadrature node spacing over distance [m] (see the header: error far below 1 um).
@@ -75,15 +77,16 @@ void throw_bad_option(const std::string& field, double value, const std::string&
 }
 }  // namespace detail
 
-const char* to_string(PathShape shape) {
-  switch (shape) {
-    case PathShape::Straight: return "straight";
-    case PathShape::Circle: return "circle";
-    case PathShape::FigureEight: return "figure_eight";
-    case PathShape::UrbanGrid: return "urban_grid";
-  }
-  return "unknown";
-}
+namespace {
+constexpr EnumName<PathShape> kPathShapeNames[] = {
+    {PathShape::Straight, "straight"},
+    {PathShape::Circle, "circle"},
+    {PathShape::FigureEight, "figure_eight"},
+    {PathShape::UrbanGrid, "urban_grid"},
+};
+}  // namespace
+
+const char* to_string(PathShape value) { return enum_name(kPathShapeNames, value); }
 
 void PathOptions::validate() const {
   auto positive = [](const char* field, double v) {

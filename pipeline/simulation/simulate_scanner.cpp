@@ -1,5 +1,6 @@
 #include "pipeline/simulation/simulate_scanner.hpp"
 
+#include "core/constants.hpp"
 #include "pipeline/simulation/simulate_path.hpp"  // simulation_engine, detail::throw_bad_option
 
 #include <algorithm>
@@ -12,8 +13,6 @@
 namespace georeg::simulation {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 
 /// simulation_engine streams (trajectory/ uses small numbers for its sensors): one per TLS scan,
 /// one per LiDAR sweep index.
@@ -178,14 +177,14 @@ std::vector<TargetTruth> target_truth(const Scene& scene, const std::vector<int>
 
 std::vector<double> LidarOptions::hdl32e_elevations() {
   std::vector<double> e(32);
-  for (int i = 0; i < 32; ++i) e[i] = (-30.67 + 1.33 * i) * kDeg;
+  for (int i = 0; i < 32; ++i) e[i] = (-30.67 + 1.33 * i) * kRadPerDeg;
   return e;
 }
 
 std::vector<double> LidarOptions::hdl64e_elevations() {
   std::vector<double> e(64);
-  for (int i = 0; i < 32; ++i) e[i] = (-24.9 + (24.9 - 8.83) * i / 31.0) * kDeg;       // lower block
-  for (int i = 0; i < 32; ++i) e[32 + i] = (-8.33 + (8.33 + 2.0) * i / 31.0) * kDeg;   // upper block
+  for (int i = 0; i < 32; ++i) e[i] = (-24.9 + (24.9 - 8.83) * i / 31.0) * kRadPerDeg;       // lower block
+  for (int i = 0; i < 32; ++i) e[32 + i] = (-8.33 + (8.33 + 2.0) * i / 31.0) * kRadPerDeg;   // upper block
   return e;
 }
 
@@ -194,7 +193,7 @@ LidarOptions LidarOptions::hdl32e() { return LidarOptions{}; }
 LidarOptions LidarOptions::hdl64e() {
   LidarOptions o;
   o.beam_elevations_rad = hdl64e_elevations();
-  o.azimuth_resolution_rad = 0.1728 * kDeg;
+  o.azimuth_resolution_rad = 0.1728 * kRadPerDeg;
   o.max_range_m = 120.0;
   return o;
 }

@@ -1,5 +1,7 @@
 #include "pipeline/simulation/simulate_sensors.hpp"
 
+#include "core/constants.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -10,8 +12,6 @@ namespace georeg::simulation {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kRadPerDeg = kPi / 180.0;
 constexpr double kMilliG = 1e-3 * trajectory::kStandardGravity;  // [m/s^2]
 constexpr double kSqrtHour = 60.0;                    // sqrt(3600 s)
 

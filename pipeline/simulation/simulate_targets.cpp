@@ -1,5 +1,6 @@
 #include "pipeline/simulation/simulate_targets.hpp"
 
+#include "core/constants.hpp"
 #include "pipeline/simulation/simulate_path.hpp"  // simulation_engine
 
 #include <algorithm>
@@ -12,7 +13,6 @@
 namespace georeg::simulation {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 /// simulation_engine stream of target insertion (simulate_scanner.cpp uses 1000 and 2^20 + sweep).
 constexpr std::uint64_t kInsertionStream = 1001;
 

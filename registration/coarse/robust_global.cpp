@@ -1,5 +1,6 @@
 #include "registration/coarse/robust_global.hpp"
 
+#include "core/enum_names.hpp"
 #include "core/options.hpp"
 #include "registration/coarse/gnc_tls.hpp"
 #include "registration/coarse/max_clique.hpp"
@@ -16,18 +17,14 @@
 
 namespace georeg::registration {
 
-CoarseSolver parse_coarse_solver(const std::string& name) {
-  if (name == "clique") return CoarseSolver::MaxCliqueTls;
-  if (name == "ransac") return CoarseSolver::Ransac;
-  throw std::invalid_argument("unknown coarse solver '" + name + "' (expected clique or ransac)");
-}
+namespace {
+constexpr EnumName<CoarseSolver> kCoarseSolverNames[] = {{CoarseSolver::MaxCliqueTls, "clique"},
+                                                         {CoarseSolver::Ransac, "ransac"}};
+}  // namespace
 
-const char* coarse_solver_name(CoarseSolver s) {
-  switch (s) {
-    case CoarseSolver::MaxCliqueTls: return "clique";
-    case CoarseSolver::Ransac: return "ransac";
-  }
-  return "unknown";
+const char* to_string(CoarseSolver s) { return enum_name(kCoarseSolverNames, s); }
+CoarseSolver parse_coarse_solver(std::string_view name) {
+  return parse_enum(kCoarseSolverNames, name, "coarse solver");
 }
 
 void RobustSolverOptions::validate() const {
@@ -48,7 +45,7 @@ void RobustSolverOptions::validate() const {
 std::string CoarseResult::brief_report() const {
   char buf[320];
   std::snprintf(buf, sizeof buf, "%s (%s/%s): %zu of %zu correspondences inliers (%.1f %%), %d iterations, %.1f ms",
-                valid ? "valid" : "INVALID", method.c_str(), coarse_solver_name(solver), inliers.size(),
+                valid ? "valid" : "INVALID", method.c_str(), to_string(solver), inliers.size(),
                 num_correspondences, 100.0 * inlier_ratio(), iterations, time_ms);
   return std::string(buf) + (message.empty() ? "" : ": " + message);
 }

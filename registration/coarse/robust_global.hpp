@@ -25,6 +25,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -32,8 +33,8 @@ namespace georeg::registration {
 
 enum class CoarseSolver { MaxCliqueTls, Ransac };
 
-CoarseSolver parse_coarse_solver(const std::string& name);  ///< "clique", "ransac"
-const char* coarse_solver_name(CoarseSolver s);
+const char* to_string(CoarseSolver s);                   ///< "clique", "ransac"
+CoarseSolver parse_coarse_solver(std::string_view name);  ///< throws std::invalid_argument naming the choices
 
 struct RobustSolverOptions {
   CoarseSolver solver = CoarseSolver::MaxCliqueTls;

@@ -1,11 +1,11 @@
 #pragma once
 // Robust kernels for iteratively reweighted least squares (Zhang 1997, "Parameter estimation
-// techniques", table 1). `r` is the (Mahalanobis) residual norm, `k` the kernel scale in the same
-// unit. weight() is rho'(r)/r, the IRLS weight; rho() is the cost used to accept LM steps.
+// techniques", table 1). Both functions take r_sq, the square of the (Mahalanobis) residual norm r;
+// the kernel scale k is in the unit of r. kernel_weight() is rho'(r)/r, the IRLS weight;
+// kernel_rho() is rho(r), the cost used to accept Levenberg-Marquardt steps.
 
 #include <cmath>
-#include <stdexcept>
-#include <string>
+#include <string_view>
 
 namespace georeg::registration {
 
@@ -52,23 +52,8 @@ inline double kernel_rho(const KernelSpec& kernel, double r_sq) {
   return 0.5 * r_sq;
 }
 
-inline RobustKernel parse_kernel(const std::string& name) {
-  if (name == "none") return RobustKernel::None;
-  if (name == "huber") return RobustKernel::Huber;
-  if (name == "cauchy") return RobustKernel::Cauchy;
-  if (name == "geman-mcclure" || name == "gm") return RobustKernel::GemanMcClure;
-  throw std::invalid_argument("unknown robust kernel '" + name +
-                              "' (expected none, huber, cauchy or geman-mcclure)");
-}
-
-inline const char* kernel_name(RobustKernel k) {
-  switch (k) {
-    case RobustKernel::None: return "none";
-    case RobustKernel::Huber: return "huber";
-    case RobustKernel::Cauchy: return "cauchy";
-    case RobustKernel::GemanMcClure: return "geman-mcclure";
-  }
-  return "none";
-}
+const char* to_string(RobustKernel k);  ///< "none", "huber", "cauchy", "geman-mcclure"
+/// Also takes "gm" for Geman-McClure; throws std::invalid_argument naming the choices.
+RobustKernel parse_kernel(std::string_view name);
 
 }  // namespace georeg::registration

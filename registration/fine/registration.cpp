@@ -1,5 +1,6 @@
 #include "registration/fine/registration.hpp"
 
+#include "core/enum_names.hpp"
 #include "core/options.hpp"
 #include "registration/preprocess/covariance.hpp"
 #include "registration/factors/gicp_factor.hpp"
@@ -24,31 +25,31 @@
 
 namespace georeg::registration {
 
-Method parse_method(const std::string& name) {
-  if (name == "icp") return Method::PointToPoint;
-  if (name == "plane") return Method::PointToPlane;
-  if (name == "gicp") return Method::GICP;
-  if (name == "ndt") return Method::NDT;
-  throw std::invalid_argument("unknown method '" + name + "' (expected icp, plane, gicp or ndt)");
-}
+namespace {
+constexpr EnumName<Method> kMethodNames[] = {
+    {Method::PointToPoint, "icp"}, {Method::PointToPlane, "plane"}, {Method::GICP, "gicp"}, {Method::NDT, "ndt"}};
+constexpr EnumName<Optimizer> kOptimizerNames[] = {{Optimizer::GaussNewton, "gn"},
+                                                   {Optimizer::LevenbergMarquardt, "lm"}};
+constexpr EnumName<NeighborSearch> kNeighborSearchNames[] = {{NeighborSearch::KdTree, "kdtree"},
+                                                             {NeighborSearch::VoxelMap, "voxelmap"}};
+constexpr EnumName<RobustKernel> kKernelNames[] = {{RobustKernel::None, "none"},
+                                                   {RobustKernel::Huber, "huber"},
+                                                   {RobustKernel::Cauchy, "cauchy"},
+                                                   {RobustKernel::GemanMcClure, "geman-mcclure"},
+                                                   {RobustKernel::GemanMcClure, "gm"}};
+}  // namespace
 
-const char* method_name(Method m) {
-  switch (m) {
-    case Method::PointToPoint: return "icp";
-    case Method::PointToPlane: return "plane";
-    case Method::GICP: return "gicp";
-    case Method::NDT: return "ndt";
-  }
-  return "?";
-}
+const char* to_string(RobustKernel k) { return enum_name(kKernelNames, k); }
+RobustKernel parse_kernel(std::string_view name) { return parse_enum(kKernelNames, name, "robust kernel"); }
 
-NeighborSearch parse_neighbor_search(const std::string& name) {
-  if (name == "kdtree") return NeighborSearch::KdTree;
-  if (name == "voxelmap") return NeighborSearch::VoxelMap;
-  throw std::invalid_argument("unknown neighbour search '" + name + "' (expected kdtree or voxelmap)");
+const char* to_string(Method m) { return enum_name(kMethodNames, m); }
+Method parse_method(std::string_view name) { return parse_enum(kMethodNames, name, "method"); }
+const char* to_string(Optimizer o) { return enum_name(kOptimizerNames, o); }
+Optimizer parse_optimizer(std::string_view name) { return parse_enum(kOptimizerNames, name, "optimizer"); }
+const char* to_string(NeighborSearch s) { return enum_name(kNeighborSearchNames, s); }
+NeighborSearch parse_neighbor_search(std::string_view name) {
+  return parse_enum(kNeighborSearchNames, name, "neighbour search");
 }
-
-const char* neighbor_search_name(NeighborSearch s) { return s == NeighborSearch::KdTree ? "kdtree" : "voxelmap"; }
 
 void RegistrationOptions::validate() const {
   auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };

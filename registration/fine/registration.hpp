@@ -17,6 +17,7 @@
 
 #include <functional>
 #include <string>
+#include <string_view>
 
 namespace georeg::registration {
 
@@ -27,11 +28,12 @@ enum class Optimizer { GaussNewton, LevenbergMarquardt };
 /// matches are looked for in the 27 voxels around a point only.
 enum class NeighborSearch { KdTree, VoxelMap };
 
-NeighborSearch parse_neighbor_search(const std::string& name);  ///< "kdtree", "voxelmap"
-const char* neighbor_search_name(NeighborSearch s);
-
-Method parse_method(const std::string& name);  ///< "icp", "plane", "gicp", "ndt"
-const char* method_name(Method m);
+const char* to_string(Method m);               ///< "icp", "plane", "gicp", "ndt"
+Method parse_method(std::string_view name);     ///< throws std::invalid_argument naming the choices
+const char* to_string(Optimizer o);            ///< "gn", "lm"
+Optimizer parse_optimizer(std::string_view name);
+const char* to_string(NeighborSearch s);       ///< "kdtree", "voxelmap"
+NeighborSearch parse_neighbor_search(std::string_view name);
 
 struct RegistrationOptions {
   Method method = Method::GICP;

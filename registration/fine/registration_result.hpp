@@ -21,7 +21,7 @@ enum class Termination {
   Degenerate,              ///< converged numerically, but the geometry leaves a direction free
 };
 
-const char* termination_name(Termination t);
+const char* to_string(Termination t);
 
 struct RegistrationResult {
   Eigen::Isometry3d T_target_source = Eigen::Isometry3d::Identity();  ///< p_target = T * p_source

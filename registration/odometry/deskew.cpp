@@ -1,5 +1,6 @@
 #include "registration/odometry/deskew.hpp"
 
+#include "core/constants.hpp"
 #include "core/options.hpp"
 #include "core/se3.hpp"
 
@@ -39,7 +40,7 @@ std::vector<double> sweep_fractions(const io::PointCloud& cloud, const DeskewOpt
   for (std::size_t i = 0; i < s.size(); ++i) {
     const Eigen::Vector3d& p = cloud.points[i];
     if (!p.allFinite()) continue;
-    s[i] = std::clamp(0.5 * (1.0 + sign * std::atan2(p.y(), p.x()) / M_PI), 0.0, 1.0);
+    s[i] = std::clamp(0.5 * (1.0 + sign * std::atan2(p.y(), p.x()) / kPi), 0.0, 1.0);
   }
   return s;
 }

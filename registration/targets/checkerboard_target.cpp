@@ -1,5 +1,6 @@
 #include "registration/targets/checkerboard_target.hpp"
 
+#include "core/constants.hpp"
 #include "core/options.hpp"
 #include "registration/search/kdtree.hpp"
 #include "registration/search/voxel_hash.hpp"
@@ -20,7 +21,6 @@ namespace georeg::registration {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 bool positive(double v) { return v > 0.0 && std::isfinite(v); }
 

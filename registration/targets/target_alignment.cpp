@@ -1,5 +1,6 @@
 #include "registration/targets/target_alignment.hpp"
 
+#include "core/constants.hpp"
 #include "core/options.hpp"
 #include "core/se3.hpp"
 #include "registration/coarse/rigid_fit.hpp"
@@ -454,7 +455,7 @@ std::string TargetAlignmentResult::brief_report() const {
   if (!valid) return "invalid: " + message;
   char buf[160];
   std::snprintf(buf, sizeof buf, "rotation %.5f deg, translation %.4f m%s; ",
-                Eigen::AngleAxisd(T_target_source.linear()).angle() * 180.0 / M_PI, T_target_source.translation().norm(),
+                Eigen::AngleAxisd(T_target_source.linear()).angle() * 180.0 / kPi, T_target_source.translation().norm(),
                 scale != 1.0 ? (", scale " + std::to_string(scale)).c_str() : "");
   return buf + message;
 }

@@ -3,6 +3,7 @@
 // written.
 
 #include "support/scratch_dir.hpp"
+#include "core/constants.hpp"
 #include "io/matrix_text.hpp"
 #include "io/point_cloud_io.hpp"
 #include "support/data.hpp"
@@ -91,7 +92,7 @@ std::map<std::string, double> read_calibration(const std::string& file) {
 }
 
 double rotation_error_deg(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
-  return Eigen::AngleAxisd((b.inverse() * a).linear()).angle() * 180.0 / M_PI;
+  return Eigen::AngleAxisd((b.inverse() * a).linear()).angle() * 180.0 / georeg::kPi;
 }
 
 }  // namespace

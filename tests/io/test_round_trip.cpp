@@ -2,6 +2,7 @@
 // choice (Auto at scanner and UTM scale, refused Float32), NaN points, and failure leaving no file.
 
 #include "io/point_cloud_io.hpp"
+#include "core/constants.hpp"
 #include "io_test_util.hpp"
 
 #include <gtest/gtest.h>
@@ -204,7 +205,7 @@ TEST(PointCloud, TransformedMovesPointsRotatesNormalsKeepsAttributes) {
   c.normals = {{0, 0, 1}, {1, 0, 0}};
   c.intensity = {5.0f, 7.0f};
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  T.linear() = Eigen::AngleAxisd(georeg::kPi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
   T.translation() = Eigen::Vector3d(10, 20, 30);
   const georeg::io::PointCloud m = c.transformed(T);
   EXPECT_LT((m.points[0] - Eigen::Vector3d(11, 20, 30)).norm(), 1e-12);

@@ -2,6 +2,7 @@
 // conversion on small synthetic files, and a bad-input corpus whose errors name file and problem.
 
 #include "io/error.hpp"
+#include "core/constants.hpp"
 #include "io/sensor_csv.hpp"
 #include "support/data.hpp"
 
@@ -18,7 +19,6 @@ using georeg::test::repo_test_path;
 
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 std::string sensors(const std::string& name) { return repo_test_path("sensors/" + name); }
 std::string example(const std::string& name) { return repo_test_path("../../examples/" + name); }
@@ -87,9 +87,9 @@ TEST(SensorCsv, DegreesPerSecondToRadiansPerSecond) {
   const SensorCsvData d = read_sensor_csv(sensors("yaw_deg.csv"), load_sensor_csv_map(sensors("yaw_deg.yaml")));
   const SensorStream& gz = stream(d, "gyro_z");  // yaw_rate fills gyro_z
   ASSERT_EQ(gz.value.size(), 3u);
-  EXPECT_EQ(gz.value[0], 10.0 * kDeg);
-  EXPECT_EQ(gz.value[1], -20.0 * kDeg);
-  EXPECT_EQ(gz.value[2], 90.0 * kDeg);
+  EXPECT_EQ(gz.value[0], 10.0 * georeg::kRadPerDeg);
+  EXPECT_EQ(gz.value[1], -20.0 * georeg::kRadPerDeg);
+  EXPECT_EQ(gz.value[2], 90.0 * georeg::kRadPerDeg);
   EXPECT_EQ(gz.t_s[2], 0.02);
 }
 
@@ -105,7 +105,7 @@ TEST(SensorCsv, GravityKmhDegPerHourAndMilliseconds) {
   EXPECT_DOUBLE_EQ(v.value[0], 10.0);
   EXPECT_DOUBLE_EQ(v.value[1], 20.0);
   EXPECT_DOUBLE_EQ(v.value[2], 5.0);
-  EXPECT_DOUBLE_EQ(r.value[0], kDeg);  // 3600 deg/h = 1 deg/s
+  EXPECT_DOUBLE_EQ(r.value[0], georeg::kRadPerDeg);  // 3600 deg/h = 1 deg/s
   EXPECT_EQ(r.unit, "rad/s");
 }
 
@@ -117,8 +117,8 @@ TEST(SensorCsv, IncrementsAndPulsesBecomeRates) {
   ASSERT_EQ(gz.value.size(), 2u);
   ASSERT_EQ(v.value.size(), 2u);
   EXPECT_EQ(gz.t_s[0], 0.01);
-  EXPECT_DOUBLE_EQ(gz.value[0], 0.5 * kDeg / 0.01);
-  EXPECT_DOUBLE_EQ(gz.value[1], -1.0 * kDeg / 0.02);
+  EXPECT_DOUBLE_EQ(gz.value[0], 0.5 * georeg::kRadPerDeg / 0.01);
+  EXPECT_DOUBLE_EQ(gz.value[1], -1.0 * georeg::kRadPerDeg / 0.02);
   EXPECT_DOUBLE_EQ(v.value[0], 20.0 / 100.0 / 0.01);  // 20 pulses, 100 pulses/m, 10 ms -> 20 m/s
   EXPECT_DOUBLE_EQ(v.value[1], 50.0 / 100.0 / 0.02);
 }
@@ -131,7 +131,7 @@ TEST(SensorCsv, NanSamplesAreDroppedAndCounted) {
   EXPECT_EQ(gz.nan_dropped, 2u);
   ASSERT_EQ(gz.t_s.size(), 3u);
   EXPECT_EQ(gz.t_s[1], 0.02);
-  EXPECT_EQ(gz.value[2], 50.0 * kDeg);
+  EXPECT_EQ(gz.value[2], 50.0 * georeg::kRadPerDeg);
 }
 
 TEST(SensorCsv, BadCsvCorpusNamesFileAndProblem) {

@@ -9,6 +9,7 @@
 // flagged degenerate.
 
 #include "pipeline/boresight_calibration.hpp"
+#include "core/constants.hpp"
 #include "pipeline/georeference.hpp"
 #include "pipeline/simulation/simulate_scanner.hpp"
 #include "pipeline/simulation/simulate_scene.hpp"
@@ -28,8 +29,6 @@ using namespace georeg::simulation;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 constexpr double kT0 = 1000.0, kSpeed = 10.0, kPassS = 4.0, kSweepEvery = 0.4;
 
 void record(const std::string& key, double value) {
@@ -41,7 +40,7 @@ void record(const std::string& key, double value) {
 ScannerCalibration true_calibration() {
   ScannerCalibration c;
   c.lever_arm_m = Eigen::Vector3d(0.80, 0.00, 1.60);
-  c.boresight_rpy_rad = Eigen::Vector3d(0.5, -1.0, 90.0) * kDeg;  // a mount turned to the left
+  c.boresight_rpy_rad = Eigen::Vector3d(0.5, -1.0, 90.0) * kRadPerDeg;  // a mount turned to the left
   return c;
 }
 
@@ -49,7 +48,7 @@ ScannerCalibration true_calibration() {
 /// (horizontal by default; `lever_z_error_m` adds a vertical error).
 ScannerCalibration initial_calibration(double lever_z_error_m = 0.0) {
   ScannerCalibration c = true_calibration();
-  c.boresight_rpy_rad += Eigen::Vector3d(0.3, -0.3, 0.3) * kDeg;
+  c.boresight_rpy_rad += Eigen::Vector3d(0.3, -0.3, 0.3) * kRadPerDeg;
   c.lever_arm_m += Eigen::Vector3d(0.03, -0.04, lever_z_error_m);
   return c;
 }
@@ -62,10 +61,10 @@ trajectory::PoseTrajectory pass_trajectory(int direction, double lane_y, const E
   for (int k = -10; k <= static_cast<int>(kPassS * 100) + 20; ++k) {
     const double tau = 0.01 * k;
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    const double heading = (direction > 0 ? 0.0 : kPi) + 0.5 * kDeg * std::sin(1.1 * tau);
+    const double heading = (direction > 0 ? 0.0 : kPi) + 0.5 * kRadPerDeg * std::sin(1.1 * tau);
     T.linear() = (Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()) *
-                  Eigen::AngleAxisd(0.3 * kDeg * std::sin(2 * kPi * 0.7 * tau), Eigen::Vector3d::UnitY()) *
-                  Eigen::AngleAxisd(0.4 * kDeg * std::sin(2 * kPi * 0.5 * tau), Eigen::Vector3d::UnitX()))
+                  Eigen::AngleAxisd(0.3 * kRadPerDeg * std::sin(2 * kPi * 0.7 * tau), Eigen::Vector3d::UnitY()) *
+                  Eigen::AngleAxisd(0.4 * kRadPerDeg * std::sin(2 * kPi * 0.5 * tau), Eigen::Vector3d::UnitX()))
                      .toRotationMatrix();
     T.translation() = origin + Eigen::Vector3d(direction * (kSpeed * tau - 20.0), lane_y, 0.4);
     traj.t_s.push_back(kT0 + tau);
@@ -109,9 +108,9 @@ void expect_recovered(const BoresightCalibrationResult& r, const std::string& ta
   const CalibrationVector err = r.theta - to_vector(true_calibration());
   const auto& names = calibration_parameter_names();
   for (int k = 0; k < 3; ++k) {
-    EXPECT_LE(std::abs(err[k]), 0.01 * kDeg) << names[k];
-    record(tag + "_" + names[k] + "_error_deg", err[k] / kDeg);
-    record(tag + "_" + names[k] + "_sigma_deg", r.sigma[k] / kDeg);
+    EXPECT_LE(std::abs(err[k]), 0.01 * kRadPerDeg) << names[k];
+    record(tag + "_" + names[k] + "_error_deg", err[k] / kRadPerDeg);
+    record(tag + "_" + names[k] + "_sigma_deg", r.sigma[k] / kRadPerDeg);
   }
   for (int k = 3; k < (lever_z ? 6 : 5); ++k) {
     EXPECT_LE(std::abs(err[k]), 0.005) << names[k];
@@ -123,7 +122,7 @@ void expect_recovered(const BoresightCalibrationResult& r, const std::string& ta
   for (int k = 0; k < 5; ++k)
     if (r.estimated[k]) {
       EXPECT_GT(r.sigma[k], 0.0) << names[k];
-      EXPECT_LT(r.sigma[k], (k < 3 ? 0.01 * kDeg : 0.005) / 3.0) << names[k];
+      EXPECT_LT(r.sigma[k], (k < 3 ? 0.01 * kRadPerDeg : 0.005) / 3.0) << names[k];
       record(tag + "_" + names[k] + "_error_over_sigma", std::abs(err[k]) / r.sigma[k]);
     }
   double max_corr = 0.0;

@@ -9,6 +9,7 @@
 // the pose cache against exact SLERP; malformed calib.yaml errors.
 
 #include "support/scratch_dir.hpp"
+#include "core/constants.hpp"
 #include "io/error.hpp"
 #include "io/las.hpp"
 #include "pipeline/georeference.hpp"
@@ -36,8 +37,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 constexpr double kSpeed = 10.0, kT0 = 1000.0, kSweep = 0.1;
 constexpr int kSweeps = 10;
 
@@ -55,15 +54,15 @@ trajectory::PoseTrajectory drive(const Eigen::Vector3d& origin, double height) {
   for (int k = -10; k <= 220; ++k) {
     const double tau = 0.005 * k, t = kT0 + tau;
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = (Eigen::AngleAxisd(3.0 * kDeg * std::sin(kPi * tau), Eigen::Vector3d::UnitZ()) *
-                  Eigen::AngleAxisd(0.4 * kDeg * std::sin(2 * kPi * 0.9 * tau), Eigen::Vector3d::UnitY()) *
-                  Eigen::AngleAxisd(0.5 * kDeg * std::sin(2 * kPi * 1.3 * tau), Eigen::Vector3d::UnitX()))
+    T.linear() = (Eigen::AngleAxisd(3.0 * kRadPerDeg * std::sin(kPi * tau), Eigen::Vector3d::UnitZ()) *
+                  Eigen::AngleAxisd(0.4 * kRadPerDeg * std::sin(2 * kPi * 0.9 * tau), Eigen::Vector3d::UnitY()) *
+                  Eigen::AngleAxisd(0.5 * kRadPerDeg * std::sin(2 * kPi * 1.3 * tau), Eigen::Vector3d::UnitX()))
                      .toRotationMatrix();
     T.translation() = origin + Eigen::Vector3d(-6.0 + kSpeed * tau, 0.3 * std::sin(0.5 * tau), height);
     traj.t_s.push_back(t);
     traj.T_world_body.push_back(T);
     traj.sigma_position_m.emplace_back(0.01 + 0.001 * k, 0.012, 0.02);
-    traj.sigma_attitude_rad.emplace_back(0.01 * kDeg, 0.01 * kDeg, 0.05 * kDeg);
+    traj.sigma_attitude_rad.emplace_back(0.01 * kRadPerDeg, 0.01 * kRadPerDeg, 0.05 * kRadPerDeg);
   }
   return traj;
 }
@@ -234,17 +233,17 @@ TEST(Georeference, WithoutDeskewTheFacadeDoubles) {
 TEST(Georeference, LeverArmAndBoresightFromCalibrationYaml) {
   ScannerCalibration c;
   c.lever_arm_m = {0.4, -0.25, 1.3};
-  c.boresight_rpy_rad = Eigen::Vector3d(0.8, -0.5, 92.0) * kDeg;
+  c.boresight_rpy_rad = Eigen::Vector3d(0.8, -0.5, 92.0) * kRadPerDeg;
   c.lever_arm_sigma_m = Eigen::Vector3d::Constant(0.005);
-  c.boresight_sigma_rad = Eigen::Vector3d::Constant(0.01 * kDeg);
+  c.boresight_sigma_rad = Eigen::Vector3d::Constant(0.01 * kRadPerDeg);
   const std::string yaml = temp_path("calib.yaml");
   write_scanner_calibration(yaml, c);
   const ScannerCalibration read = read_scanner_calibration(yaml);
   fs::remove(yaml);
   EXPECT_TRUE(read.T_body_scanner().isApprox(c.T_body_scanner(), 1e-14));
-  EXPECT_NEAR(read.boresight_sigma_rad.x(), 0.01 * kDeg, 1e-18);
+  EXPECT_NEAR(read.boresight_sigma_rad.x(), 0.01 * kRadPerDeg, 1e-18);
   // Yaw 90 deg turns the scanner x axis onto body y.
-  EXPECT_TRUE(boresight_rotation({0, 0, 90 * kDeg}).col(0).isApprox(Eigen::Vector3d::UnitY(), 1e-15));
+  EXPECT_TRUE(boresight_rotation({0, 0, 90 * kRadPerDeg}).col(0).isApprox(Eigen::Vector3d::UnitY(), 1e-15));
 
   const Drive d = simulate_drive(Eigen::Vector3d::Zero(), c.T_body_scanner(), 0.5, 4);
   const Georeferencer g(d.traj, read.T_body_scanner());
@@ -369,8 +368,8 @@ TEST(Georeference, PoseCacheMatchesSlerpFiltersAndGaps) {
   trajectory::PoseTrajectory traj;
   for (int k = 0; k <= 20; ++k) {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = (Eigen::AngleAxisd(60 * kDeg * 0.1 * k, Eigen::Vector3d::UnitZ()) *
-                  Eigen::AngleAxisd(0.05 * k * k * kDeg, Eigen::Vector3d::UnitX()))
+    T.linear() = (Eigen::AngleAxisd(60 * kRadPerDeg * 0.1 * k, Eigen::Vector3d::UnitZ()) *
+                  Eigen::AngleAxisd(0.05 * k * k * kRadPerDeg, Eigen::Vector3d::UnitX()))
                      .toRotationMatrix();
     T.translation() = Eigen::Vector3d(3.0 * k, 0.1 * k * k, 0.0);
     traj.t_s.push_back(0.1 * k + (k > 15 ? 0.5 : 0.0));  // a 0.6 s gap between poses 15 and 16
@@ -411,17 +410,17 @@ TEST(Georeference, PoseCacheMatchesSlerpFiltersAndGaps) {
 
   // Elevation window and azimuth sector.
   GeoreferenceOptions w;
-  w.min_elevation_rad = -10 * kDeg;
-  w.max_elevation_rad = 5 * kDeg;
-  w.sector_start_rad = -45 * kDeg;
-  w.sector_span_rad = 90 * kDeg;
+  w.min_elevation_rad = -10 * kRadPerDeg;
+  w.max_elevation_rad = 5 * kRadPerDeg;
+  w.sector_start_rad = -45 * kRadPerDeg;
+  w.sector_span_rad = 90 * kRadPerDeg;
   const Georeferencer gw(traj, T_bs, w);
   gw.georeference(scan, nullptr, f);
   for (std::size_t k = 0; k < f.world.size(); ++k) {
     const Eigen::Vector3d& p = scan.points[f.source_index[k]];
-    ASSERT_LE(std::abs(std::atan2(p.y(), p.x())), 45 * kDeg + 1e-12);
+    ASSERT_LE(std::abs(std::atan2(p.y(), p.x())), 45 * kRadPerDeg + 1e-12);
     const double el = std::asin(p.z() / p.norm());
-    ASSERT_TRUE(el >= -10 * kDeg - 1e-12 && el <= 5 * kDeg + 1e-12);
+    ASSERT_TRUE(el >= -10 * kRadPerDeg - 1e-12 && el <= 5 * kRadPerDeg + 1e-12);
   }
   EXPECT_GT(f.stats.dropped_angle, scan.size() / 2);
   EXPECT_GT(f.world.size(), 100u);

@@ -22,6 +22,7 @@
 // the normalised RMS is reported and only bounded below (sigmas not inflated beyond use).
 
 #include "pipeline/georeference.hpp"
+#include "core/constants.hpp"
 #include "pipeline/simulation/simulate_scanner.hpp"
 #include "pipeline/simulation/simulate_scene.hpp"
 #include "trajectory/ins/ins_filter.hpp"
@@ -49,7 +50,6 @@ using namespace georeg::simulation;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDuration = 150.0;
 constexpr double kFirstSweep = 80.0, kSweepEvery = 3.0;  // after the filter's convergence
 constexpr int kSweeps = 21;

@@ -6,6 +6,7 @@
 // HDL-32E scan replace what they occlude, with the expected point count.
 
 #include "io/point_cloud_io.hpp"
+#include "core/constants.hpp"
 #include "pipeline/simulation/scene.hpp"
 #include "pipeline/simulation/simulate_scanner.hpp"
 #include "pipeline/simulation/simulate_scene.hpp"
@@ -26,8 +27,6 @@ using namespace georeg::simulation;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 
 void record(const std::string& key, double value) {
   std::ostringstream text;
@@ -98,7 +97,7 @@ TEST(ScenePrimitives, BoxClosedForm) {
   Box b;
   b.centre = {10.0, 0.0, 0.0};
   b.half_extent = {0.5, 1.0, 2.0};
-  b.R_world_box = Eigen::AngleAxisd(30.0 * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  b.R_world_box = Eigen::AngleAxisd(30.0 * georeg::kRadPerDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Vector3d ax = b.R_world_box.col(0);
   SurfaceHit h;
   // Along the box x axis through a point off-centre in y and z: enters the -x face at D - 0.5.
@@ -230,7 +229,7 @@ TEST(SimulateTls, NoiseFreePointsLieOnTheSurface) {
     const bool utm = origin.norm() > 0.0;
     const Scene scene = make_street_scene(test_street(origin));
     TlsOptions o;
-    o.horizontal_step_rad = o.vertical_step_rad = 0.3 * kDeg;
+    o.horizontal_step_rad = o.vertical_step_rad = 0.3 * georeg::kRadPerDeg;
     o.range_noise_sigma_m = 0.0;
     const SimulatedScan scan = simulate_tls_scan(scene, o, tls_pose(origin));
     ASSERT_GT(scan.cloud.size(), 0.9 * scan.rays * 0.6);  // everything below the horizon returns
@@ -249,7 +248,7 @@ TEST(SimulateTls, NoiseFreePointsLieOnTheSurface) {
 TEST(SimulateTls, RangeNoiseHasTheStatedSigma) {
   const Scene scene = make_street_scene(test_street());
   TlsOptions o;
-  o.horizontal_step_rad = o.vertical_step_rad = 0.3 * kDeg;
+  o.horizontal_step_rad = o.vertical_step_rad = 0.3 * georeg::kRadPerDeg;
   o.range_noise_sigma_m = 0.005;
   const SimulatedScan scan = simulate_tls_scan(scene, o, tls_pose());
   double sum = 0.0, sum2 = 0.0;
@@ -268,9 +267,9 @@ TEST(SimulateTls, SphereTargetPointsAtRadiusAndCountAsSolidAngle) {
   const StreetOptions street = test_street();
   const Scene scene = make_street_scene(street);
   TlsOptions o;
-  o.horizontal_step_rad = o.vertical_step_rad = 0.05 * kDeg;
-  o.elevation_min_rad = -20.0 * kDeg;
-  o.elevation_max_rad = 20.0 * kDeg;
+  o.horizontal_step_rad = o.vertical_step_rad = 0.05 * georeg::kRadPerDeg;
+  o.elevation_min_rad = -20.0 * georeg::kRadPerDeg;
+  o.elevation_max_rad = 20.0 * georeg::kRadPerDeg;
   o.range_noise_sigma_m = 0.0;
   const SimulatedScan scan = simulate_tls_scan(scene, o, tls_pose());
   const Eigen::Vector3d scanner = tls_pose().translation();
@@ -291,7 +290,7 @@ TEST(SimulateTls, SphereTargetPointsAtRadiusAndCountAsSolidAngle) {
     // Expected count: solid angle of the disc over the solid angle of one grid cell.
     const double D = (t.centre - scanner).norm();
     const double el = std::asin((t.centre - scanner).z() / D);
-    const double expected = kPi * std::asin(t.radius_m / D) * std::asin(t.radius_m / D) /
+    const double expected = georeg::kPi * std::asin(t.radius_m / D) * std::asin(t.radius_m / D) /
                             (o.horizontal_step_rad * std::cos(el) * o.vertical_step_rad);
     EXPECT_NEAR(static_cast<double>(n) / expected, 1.0, 0.1) << "sphere " << t.id << ": " << n << " vs " << expected;
   }
@@ -305,9 +304,9 @@ TEST(SimulateTls, CheckerboardIntensityPattern) {
   const Primitive prim = board.primitive();
   const Rectangle& rect = std::get<Rectangle>(prim.shape);
   TlsOptions o;
-  o.horizontal_step_rad = o.vertical_step_rad = 0.05 * kDeg;
-  o.elevation_min_rad = -10.0 * kDeg;
-  o.elevation_max_rad = 10.0 * kDeg;
+  o.horizontal_step_rad = o.vertical_step_rad = 0.05 * georeg::kRadPerDeg;
+  o.elevation_min_rad = -10.0 * georeg::kRadPerDeg;
+  o.elevation_max_rad = 10.0 * georeg::kRadPerDeg;
   o.range_noise_sigma_m = 0.0;
   const SimulatedScan scan = simulate_tls_scan(scene, o, tls_pose());
   std::size_t black = 0, white = 0, wrong = 0;
@@ -334,7 +333,7 @@ TEST(SimulateTls, CheckerboardIntensityPattern) {
 TEST(SimulateTls, DeterministicForAnyThreadCount) {
   const Scene scene = make_street_scene(test_street());
   TlsOptions o;
-  o.horizontal_step_rad = o.vertical_step_rad = 0.5 * kDeg;
+  o.horizontal_step_rad = o.vertical_step_rad = 0.5 * georeg::kRadPerDeg;
   const SimulatedScan a = simulate_tls_scan(scene, o, tls_pose());
   o.threads = 2;
   const SimulatedScan b = simulate_tls_scan(scene, o, tls_pose());
@@ -446,7 +445,7 @@ std::size_t point_near(const georeg::io::PointCloud& cloud, double azimuth) {
     const Eigen::Vector3d& p = cloud.points[i];
     const double r = p.norm();
     if (r < 8.0 || r > 20.0 || std::abs(p.z() / r) > 0.02) continue;
-    const double d = std::abs(std::remainder(std::atan2(p.y(), p.x()) - azimuth, 2.0 * kPi));
+    const double d = std::abs(std::remainder(std::atan2(p.y(), p.x()) - azimuth, 2.0 * georeg::kPi));
     if (d < best_d) best_d = d, best = i;
   }
   return best;
@@ -479,8 +478,8 @@ TEST(InsertTargets, IntoRealHdl32Scan) {
   ASSERT_EQ(r.targets.size(), 2u);
 
   // Point counts: target solid angle over the pattern's pixel (0.16 deg x 1.33 deg).
-  const double pixel = o.pattern.azimuth_step_rad * 1.33 * kDeg;
-  const double expect_sphere = kPi * std::pow(sphere.radius_m / 3.0, 2) / pixel;
+  const double pixel = o.pattern.azimuth_step_rad * 1.33 * georeg::kRadPerDeg;
+  const double expect_sphere = georeg::kPi * std::pow(sphere.radius_m / 3.0, 2) / pixel;
   const double expect_board = board.side_m * board.side_m / 25.0 / pixel;
   for (const TargetTruth& t : r.targets) {
     const double expected = t.id == 7 ? expect_sphere : expect_board;
@@ -525,14 +524,14 @@ TEST(InsertTargets, DensePatternCheckerboardAndSphereGeometry) {
   const georeg::io::PointCloud real = georeg::io::read_point_cloud(path);
   // A TLS-density pattern (0.05 deg) around the horizon, scanner offset from the cloud origin.
   TlsOptions tls;
-  tls.horizontal_step_rad = tls.vertical_step_rad = 0.05 * kDeg;
-  tls.elevation_min_rad = -10.0 * kDeg;
-  tls.elevation_max_rad = 10.0 * kDeg;
+  tls.horizontal_step_rad = tls.vertical_step_rad = 0.05 * georeg::kRadPerDeg;
+  tls.elevation_min_rad = -10.0 * georeg::kRadPerDeg;
+  tls.elevation_max_rad = 10.0 * georeg::kRadPerDeg;
   TargetInsertionOptions o;
   o.pattern = tls.pattern();
   o.T_cloud_scanner.translation() = Eigen::Vector3d(0.1, -0.2, 0.05);
   o.range_noise_sigma_m = 0.0;
-  o.occluder_footprint_rad = 0.7 * kDeg;  // the real scan's sparser spacing hides what is behind it
+  o.occluder_footprint_rad = 0.7 * georeg::kRadPerDeg;  // the real scan's sparser spacing hides what is behind it
   const Eigen::Vector3d s = o.T_cloud_scanner.translation();
   // In front of real surfaces (8..20 m away), so the real scan does not hide them.
   const Eigen::Vector3d us = (real.points[point_near(real, 0.3)] - s).normalized();
@@ -567,7 +566,7 @@ TEST(InsertTargets, DensePatternCheckerboardAndSphereGeometry) {
   EXPECT_NEAR(static_cast<double>(black) / static_cast<double>(white), 1.0, 0.1);
   ASSERT_EQ(r.targets.size(), 2u);
   // ~ pi (0.0725 / 6)^2 / ((0.05 deg)^2 cos(elevation)) = 600
-  const double expected = kPi * std::pow(sphere.radius_m / 6.0, 2) /
+  const double expected = georeg::kPi * std::pow(sphere.radius_m / 6.0, 2) /
                           (tls.horizontal_step_rad * tls.vertical_step_rad * std::sqrt(1.0 - us.z() * us.z()));
   EXPECT_NEAR(r.targets[0].points / expected, 1.0, 0.1) << r.targets[0].points << " vs " << expected;
   EXPECT_NEAR((r.targets[0].centre - sphere.centre).norm(), 0.0, 1e-12);

@@ -3,6 +3,7 @@
 // line-of-sight check used to place simulated targets in a real scan, the TLS-density insertion
 // they use, and the detection nearest a true centre.
 
+#include "core/constants.hpp"
 #include "io/point_cloud.hpp"
 #include "pipeline/simulation/simulate_scanner.hpp"
 #include "pipeline/simulation/simulate_targets.hpp"
@@ -31,15 +32,14 @@ inline double clear_range(const io::PointCloud& cloud, const Eigen::Vector3d& di
 /// Targets into a real HDL-32E scan by a TLS pattern of 0.03 deg (~16 mm at 30 m), 2 mm range noise;
 /// the HDL-32E's sparser rings still hide what lies behind them within 0.7 deg.
 inline simulation::TargetInsertionOptions tls_target_insertion(std::uint64_t seed) {
-  constexpr double kDeg = 3.14159265358979323846 / 180.0;
   simulation::TlsOptions tls;
-  tls.horizontal_step_rad = tls.vertical_step_rad = 0.03 * kDeg;
-  tls.elevation_min_rad = -20.0 * kDeg;
-  tls.elevation_max_rad = 25.0 * kDeg;
+  tls.horizontal_step_rad = tls.vertical_step_rad = 0.03 * kRadPerDeg;
+  tls.elevation_min_rad = -20.0 * kRadPerDeg;
+  tls.elevation_max_rad = 25.0 * kRadPerDeg;
   simulation::TargetInsertionOptions o;
   o.pattern = tls.pattern();
   o.range_noise_sigma_m = 0.002;
-  o.occluder_footprint_rad = 0.7 * kDeg;
+  o.occluder_footprint_rad = 0.7 * kRadPerDeg;
   o.intensity.scale = 255.0;  // the scan's intensity units
   o.seed = seed;
   return o;

@@ -4,6 +4,7 @@
 // The real-data runs default to 20 seeded starts each; GEOREG_LONG_TESTS=1 runs the 100.
 
 #include "io/matrix_text.hpp"
+#include "core/constants.hpp"
 #include "io/point_cloud_io.hpp"
 #include "registration/coarse/coarse_registration.hpp"
 #include "pipeline/simulation/random_pose.hpp"
@@ -34,7 +35,6 @@ using namespace georeg::simulation;
 namespace {
 
 using test::long_tests;
-
 
 using Pair = test::ScanPair;
 const Pair& hdl32() { return test::hdl32_pair(); }
@@ -204,7 +204,7 @@ TEST(Fpfh, AgreesWithTheDefinitionInDoublePrecision) {
           continue;
         }
         const Eigen::Vector3d vn = v.normalized(), w = u.cross(vn);
-        ++h[bin(std::atan2(w.dot(t), u.dot(t)), -M_PI, M_PI)];
+        ++h[bin(std::atan2(w.dot(t), u.dot(t)), -kPi, kPi)];
         ++h[kFpfhBins + bin(vn.dot(t), -1.0, 1.0)];
         ++h[2 * kFpfhBins + bin(phi, -1.0, 1.0)];
         ++defined;
@@ -478,7 +478,7 @@ TEST(MaxCliqueTls, TooManyCorrespondencesAreRefusedWithAReason) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Solvers, SolverOnSynthetic, ::testing::Values(CoarseSolver::MaxCliqueTls, CoarseSolver::Ransac),
-                         [](const auto& info) { return std::string(coarse_solver_name(info.param)); });
+                         [](const auto& info) { return std::string(to_string(info.param)); });
 
 // ---------------------------------------------------------------------------------------------
 // Real data, coarse + fine from arbitrary starts
@@ -491,7 +491,7 @@ TEST_P(CoarseToFine, ThreeDMatchFromUniformRotations) {
   co.solver.solver = GetParam();
   const Trials t = run_trials(three_d_match(), runs, 2024, [](std::mt19937& rng) { return random_rigid_so3(rng, 3.0); },
                               co, tdm_fine_options(), 15.0, 0.3, 5.0, 0.15);
-  record(std::string("3dmatch_") + coarse_solver_name(GetParam()), t);
+  record(std::string("3dmatch_") + to_string(GetParam()), t);
   EXPECT_GE(t.ok, (95 * runs + 99) / 100);
 }
 
@@ -501,12 +501,12 @@ TEST_P(CoarseToFine, Hdl32FromAnyYawTiltAndOffset) {
   co.solver.solver = GetParam();
   const Trials t = run_trials(hdl32(), runs, 4242, [](std::mt19937& rng) { return random_vehicle_pose(rng, 10.0, 10.0); },
                               co, hdl_fine_options(), 10.0, 1.0, 1.0, 0.05);
-  record(std::string("hdl32_") + coarse_solver_name(GetParam()), t);
+  record(std::string("hdl32_") + to_string(GetParam()), t);
   EXPECT_GE(t.ok, (99 * runs + 99) / 100);
 }
 
 INSTANTIATE_TEST_SUITE_P(Solvers, CoarseToFine, ::testing::Values(CoarseSolver::MaxCliqueTls, CoarseSolver::Ransac),
-                         [](const auto& info) { return std::string(coarse_solver_name(info.param)); });
+                         [](const auto& info) { return std::string(to_string(info.param)); });
 
 TEST(CoarseRegistration, SameResultForAnyThreadCountAndSeed) {
   const Pair& p = hdl32();
@@ -516,8 +516,8 @@ TEST(CoarseRegistration, SameResultForAnyThreadCountAndSeed) {
     const CoarseResult r1 = coarse_register(p.source, p.target, co);
     co.threads = 2;
     const CoarseResult r2 = coarse_register(p.source, p.target, co);
-    EXPECT_EQ(r1.T_target_source.matrix(), r2.T_target_source.matrix()) << coarse_solver_name(s);
-    EXPECT_EQ(r1.inliers, r2.inliers) << coarse_solver_name(s);
+    EXPECT_EQ(r1.T_target_source.matrix(), r2.T_target_source.matrix()) << to_string(s);
+    EXPECT_EQ(r1.inliers, r2.inliers) << to_string(s);
   }
 }
 

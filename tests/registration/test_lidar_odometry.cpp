@@ -6,6 +6,7 @@
 //    registration, and the merged cloud's point-to-plane agreement between overlapping frames.
 
 #include "support/expect_error.hpp"
+#include "core/constants.hpp"
 #include "io/kitti_bin.hpp"
 #include "registration/odometry/adaptive_threshold.hpp"
 #include "registration/preprocess/covariance.hpp"
@@ -105,14 +106,14 @@ TEST(LocalMap, CapsPointsPerVoxelAndCropsAroundTheSensor) {
 // every point where a sensor frozen at mid-sweep would have seen it.
 TEST(Deskew, RestoresTheMidSweepFrameOfASimulatedSweep) {
   georeg::Vector6d xi_sweep;
-  xi_sweep << 0.0, 0.0, 20.0 * M_PI / 180.0 * 0.1, 1.0, 0.0, 0.0;  // motion over one sweep
+  xi_sweep << 0.0, 0.0, 20.0 * georeg::kPi / 180.0 * 0.1, 1.0, 0.0, 0.0;  // motion over one sweep
   const Eigen::Isometry3d T_start_end = georeg::se3_exp(xi_sweep);
   georeg::io::PointCloud scan, truth_mid;
   const int n = 3600;
   const Eigen::Isometry3d T_start_mid = georeg::se3_exp(0.5 * xi_sweep);
   for (int i = 0; i < n; ++i) {
     const double s = (i + 0.5) / n;
-    const double azimuth = M_PI - 2.0 * M_PI * s;  // clockwise from behind
+    const double azimuth = georeg::kPi - 2.0 * georeg::kPi * s;  // clockwise from behind
     const Eigen::Vector3d p_world(20.0 * std::cos(azimuth), 20.0 * std::sin(azimuth), 1.0);  // world = start frame
     const Eigen::Isometry3d T_start_s = georeg::se3_exp(s * xi_sweep);
     scan.points.push_back(T_start_s.inverse() * p_world);
@@ -204,7 +205,7 @@ TEST(OdometryFusion, RemovesSimulatedDriftWithPriors) {
     step << 0.0, 0.0, 0.02 * std::sin(0.03 * k), 1.0, 0.0, 0.0;
     truth[k] = truth[k - 1] * georeg::se3_exp(step);
     georeg::Vector6d meas = step;
-    meas(2) += 0.05 * M_PI / 180.0;
+    meas(2) += 0.05 * georeg::kPi / 180.0;
     meas(3) *= 1.01;
     meas += random_twist(rng, sr, st);
     frames[k].T_world_sensor = frames[k - 1].T_world_sensor * georeg::se3_exp(meas);
@@ -216,7 +217,7 @@ TEST(OdometryFusion, RemovesSimulatedDriftWithPriors) {
   Eigen::Isometry3d T_world_start = Eigen::Isometry3d::Identity();
   T_world_start.translation() = Eigen::Vector3d(500000.0, 5400000.0, 300.0);
   T_world_start.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const double pr = 0.05 * M_PI / 180.0, pt = 0.05;
+  const double pr = 0.05 * georeg::kPi / 180.0, pt = 0.05;
   std::vector<reg::PoseGraphPrior> priors;
   for (std::size_t k = 0; k < N; ++k) {
     reg::PoseGraphPrior p;

@@ -72,8 +72,8 @@ TEST_P(Hdl32FromIdentity, EndsWithin1DegAnd5cmOfReference) {
   RecordProperty("translation_error_m", std::to_string(e.translation_m));
   EXPECT_TRUE(r.converged) << r.message;
   EXPECT_FALSE(r.degenerate);
-  EXPECT_LT(e.rotation_deg, 1.0) << method_name(GetParam());
-  EXPECT_LT(e.translation_m, 0.05) << method_name(GetParam());
+  EXPECT_LT(e.rotation_deg, 1.0) << to_string(GetParam());
+  EXPECT_LT(e.translation_m, 0.05) << to_string(GetParam());
   EXPECT_GT(r.fitness, 0.9);
   // The a posteriori covariance is positive and small for this well-constrained scene.
   for (int k = 0; k < 6; ++k) {
@@ -84,7 +84,7 @@ TEST_P(Hdl32FromIdentity, EndsWithin1DegAnd5cmOfReference) {
 
 INSTANTIATE_TEST_SUITE_P(Methods, Hdl32FromIdentity,
                          ::testing::Values(Method::PointToPoint, Method::PointToPlane, Method::GICP, Method::NDT),
-                         [](const auto& info) { return std::string(method_name(info.param)); });
+                         [](const auto& info) { return std::string(to_string(info.param)); });
 
 TEST(Hdl32, GicpFromHundredSeededStartsWithin1mAnd15Deg) {
   const Pair& p = hdl32();
@@ -136,10 +136,10 @@ TEST(Hdl32, UtmScaleCoordinatesGiveTheSameRelativeTransform) {
     shift.translation() = offset;
     const Eigen::Isometry3d relative = shift.inverse() * utm.T_target_source * shift;
     const test::PoseError e = test::pose_error(relative, local.T_target_source);
-    RecordProperty(std::string(method_name(m)) + "_utm_difference", sci(e.rotation_deg) + " deg / " +
+    RecordProperty(std::string(to_string(m)) + "_utm_difference", sci(e.rotation_deg) + " deg / " +
                                                                       sci(e.translation_m) + " m");
-    EXPECT_LT(e.rotation_deg, 0.001) << method_name(m);
-    EXPECT_LT(e.translation_m, 0.001) << method_name(m);
+    EXPECT_LT(e.rotation_deg, 0.001) << to_string(m);
+    EXPECT_LT(e.translation_m, 0.001) << to_string(m);
     EXPECT_TRUE(utm.converged);
   }
 }
@@ -154,10 +154,10 @@ TEST(Hdl32, ForwardAndInverseRegistrationAgree) {
     const RegistrationResult ab = register_clouds(p.source, p.target, Eigen::Isometry3d::Identity(), opt);
     const RegistrationResult ba = register_clouds(p.target, p.source, Eigen::Isometry3d::Identity(), opt);
     const test::PoseError e = test::pose_error(ab.T_target_source * ba.T_target_source, Eigen::Isometry3d::Identity());
-    RecordProperty(std::string(method_name(m)) + "_loop_error", std::to_string(e.rotation_deg) + " deg / " +
+    RecordProperty(std::string(to_string(m)) + "_loop_error", std::to_string(e.rotation_deg) + " deg / " +
                                                                   std::to_string(e.translation_m) + " m");
-    EXPECT_LT(e.rotation_deg, 0.2) << method_name(m);
-    EXPECT_LT(e.translation_m, 0.01) << method_name(m);
+    EXPECT_LT(e.rotation_deg, 0.2) << to_string(m);
+    EXPECT_LT(e.translation_m, 0.01) << to_string(m);
   }
 }
 
@@ -179,9 +179,9 @@ TEST(Hdl32, VoxelMapSearchGivesTheKdTreeResult) {
     opt.neighbor_search = NeighborSearch::VoxelMap;
     const RegistrationResult vm = register_clouds(p.source, p.target, Eigen::Isometry3d::Identity(), opt);
     const test::PoseError e = test::pose_error(vm.T_target_source, kd.T_target_source);
-    EXPECT_TRUE(vm.converged) << method_name(m);
-    EXPECT_LT(e.rotation_deg, 0.01) << method_name(m);
-    EXPECT_LT(e.translation_m, 0.001) << method_name(m);
+    EXPECT_TRUE(vm.converged) << to_string(m);
+    EXPECT_LT(e.rotation_deg, 0.01) << to_string(m);
+    EXPECT_LT(e.translation_m, 0.001) << to_string(m);
   }
 }
 

@@ -3,6 +3,7 @@
 // exact recovery of a known transform on a simulated scene, degenerate input and determinism.
 
 #include "support/expect_error.hpp"
+#include "core/constants.hpp"
 #include "registration/preprocess/covariance.hpp"
 #include "registration/search/kdtree.hpp"
 #include "core/se3.hpp"
@@ -49,7 +50,6 @@ io::PointCloud simulated_scene(std::size_t n_per_part, unsigned seed, double noi
   return c;
 }
 
-
 }  // namespace
 
 TEST(Lie, ExpOfSmallAndLargeRotationsIsOrthonormal) {
@@ -86,7 +86,7 @@ TEST(RobustKernel, WeightIsDerivativeOfRhoOverResidual) {
     for (double r : {0.1, 0.5, 1.0, 3.0}) {
       const double h = 1e-6;
       const double drho = (kernel_rho(k, (r + h) * (r + h)) - kernel_rho(k, (r - h) * (r - h))) / (2 * h);
-      EXPECT_NEAR(kernel_weight(k, r * r), drho / r, 1e-6) << kernel_name(type) << " r=" << r;
+      EXPECT_NEAR(kernel_weight(k, r * r), drho / r, 1e-6) << to_string(type) << " r=" << r;
     }
   }
   EXPECT_THROW(parse_kernel("tukey"), std::invalid_argument);
@@ -259,7 +259,7 @@ class ExactRecovery : public ::testing::TestWithParam<Method> {};
 TEST_P(ExactRecovery, RecoversKnownTransformOfSimulatedScene) {
   const io::PointCloud target = simulated_scene(3000, 1);
   Eigen::Isometry3d T_true = Eigen::Isometry3d::Identity();
-  T_true.linear() = Eigen::AngleAxisd(4.0 * M_PI / 180.0, Eigen::Vector3d(0.2, 0.3, 1).normalized()).toRotationMatrix();
+  T_true.linear() = Eigen::AngleAxisd(4.0 * kPi / 180.0, Eigen::Vector3d(0.2, 0.3, 1).normalized()).toRotationMatrix();
   T_true.translation() << 0.25, -0.15, 0.05;
   const io::PointCloud source = target.transformed(T_true.inverse());  // p_target = T_true p_source
 
@@ -274,8 +274,8 @@ TEST_P(ExactRecovery, RecoversKnownTransformOfSimulatedScene) {
   EXPECT_FALSE(r.degenerate);
   // NDT fits distributions, not points: its optimum is close to, not at, the truth.
   const bool ndt = GetParam() == Method::NDT;
-  EXPECT_LT(e.rotation_deg, ndt ? 0.05 : 1e-5) << method_name(GetParam());
-  EXPECT_LT(e.translation_m, ndt ? 0.005 : 1e-6) << method_name(GetParam());
+  EXPECT_LT(e.rotation_deg, ndt ? 0.05 : 1e-5) << to_string(GetParam());
+  EXPECT_LT(e.translation_m, ndt ? 0.005 : 1e-6) << to_string(GetParam());
   EXPECT_GT(r.fitness, 0.99);
   // Information: symmetric positive definite; covariance consistent with the exact fit.
   EXPECT_LT((r.information - r.information.transpose()).norm(), 1e-6 * r.information.norm());
@@ -285,7 +285,7 @@ TEST_P(ExactRecovery, RecoversKnownTransformOfSimulatedScene) {
 
 INSTANTIATE_TEST_SUITE_P(AllMethods, ExactRecovery,
                          ::testing::Values(Method::PointToPoint, Method::PointToPlane, Method::GICP, Method::NDT),
-                         [](const auto& info) { return std::string(method_name(info.param)); });
+                         [](const auto& info) { return std::string(to_string(info.param)); });
 
 TEST(Degenerate, SinglePlaneIsFlaggedForEveryMethod) {
   std::mt19937 rng(5);
@@ -300,9 +300,9 @@ TEST(Degenerate, SinglePlaneIsFlaggedForEveryMethod) {
     opt.method = m;
     opt.voxel_size = 0.1;
     const RegistrationResult r = register_clouds(plane.transformed(shift), plane, Eigen::Isometry3d::Identity(), opt);
-    EXPECT_TRUE(r.degenerate) << method_name(m) << " ratio " << r.degeneracy_ratio;
-    EXPECT_FALSE(r.converged) << method_name(m);
-    EXPECT_EQ(r.covariance.norm(), 0.0) << method_name(m);
+    EXPECT_TRUE(r.degenerate) << to_string(m) << " ratio " << r.degeneracy_ratio;
+    EXPECT_FALSE(r.converged) << to_string(m);
+    EXPECT_EQ(r.covariance.norm(), 0.0) << to_string(m);
   }
 }
 
@@ -380,12 +380,12 @@ TEST(CovarianceTruth, MonteCarloSpreadAgainstPredictedCovariance) {
     const double ratio_rot = std::sqrt(empirical.topLeftCorner<3, 3>().trace() / predicted.topLeftCorner<3, 3>().trace());
     const double ratio_trans =
         std::sqrt(empirical.bottomRightCorner<3, 3>().trace() / predicted.bottomRightCorner<3, 3>().trace());
-    RecordProperty(std::string(method_name(m)) + "_sd_ratio", std::to_string(ratio_rot) + " rot, " +
+    RecordProperty(std::string(to_string(m)) + "_sd_ratio", std::to_string(ratio_rot) + " rot, " +
                                                                   std::to_string(ratio_trans) + " trans");
-    EXPECT_GT(ratio_rot, 0.5) << method_name(m);
-    EXPECT_LT(ratio_rot, 3.0) << method_name(m);
-    EXPECT_GT(ratio_trans, 0.5) << method_name(m);
-    EXPECT_LT(ratio_trans, 3.0) << method_name(m);
+    EXPECT_GT(ratio_rot, 0.5) << to_string(m);
+    EXPECT_LT(ratio_rot, 3.0) << to_string(m);
+    EXPECT_GT(ratio_trans, 0.5) << to_string(m);
+    EXPECT_LT(ratio_trans, 3.0) << to_string(m);
   }
 }
 
@@ -405,9 +405,9 @@ TEST(Determinism, ResultIsBitIdenticalForAnyThreadCount) {
     const RegistrationResult r2 = register_clouds(source, target, Eigen::Isometry3d::Identity(), opt);
     opt.threads = 3;
     const RegistrationResult r3 = register_clouds(source, target, Eigen::Isometry3d::Identity(), opt);
-    EXPECT_EQ(r1.T_target_source.matrix(), r2.T_target_source.matrix()) << method_name(m);
-    EXPECT_EQ(r1.T_target_source.matrix(), r3.T_target_source.matrix()) << method_name(m);
+    EXPECT_EQ(r1.T_target_source.matrix(), r2.T_target_source.matrix()) << to_string(m);
+    EXPECT_EQ(r1.T_target_source.matrix(), r3.T_target_source.matrix()) << to_string(m);
     EXPECT_EQ(r1.iterations, r2.iterations);
-    EXPECT_LT(test::pose_error(r1.T_target_source, T).translation_m, 0.02) << method_name(m);
+    EXPECT_LT(test::pose_error(r1.T_target_source, T).translation_m, 0.02) << to_string(m);
   }
 }

@@ -8,6 +8,7 @@
 // i.e. sigma = 2 / sqrt(3) mm per axis, as the "sphere centres within 2 mm RMS".
 
 #include "support/expect_error.hpp"
+#include "core/constants.hpp"
 #include "support/scratch_dir.hpp"
 #include "io/error.hpp"
 #include "io/matrix_text.hpp"
@@ -341,7 +342,7 @@ TEST(TargetAlignment, ReportedCovarianceMatchesMonteCarloSpread) {
   EXPECT_LT(corr, 0.1);
   record("mc_sigma_ratio_worst_deviation", worst);
   record("mc_correlation_worst_difference", corr);
-  record("mc_sigma_rotation_z_deg", std::sqrt(Cr(2, 2)) * 180.0 / M_PI);
+  record("mc_sigma_rotation_z_deg", std::sqrt(Cr(2, 2)) * 180.0 / georeg::kPi);
   record("mc_sigma_translation_x_mm", std::sqrt(Cr(3, 3)) * 1e3);
 }
 
@@ -478,7 +479,7 @@ TEST(TargetAlignment, TargetsSimulatedIntoTheRealHdl32PairThenFine) {
     for (const auto& p : target.points) {
       const double r = p.norm();
       if (r < 10.0 || r > 20.0 || std::abs(p.z() / r) > 0.03) continue;
-      const double d = std::abs(std::remainder(std::atan2(p.y(), p.x()) - azimuths[k], 2.0 * M_PI));
+      const double d = std::abs(std::remainder(std::atan2(p.y(), p.x()) - azimuths[k], 2.0 * georeg::kPi));
       if (d < best) best = d, where = p;
     }
     pl::SphereTarget s;

@@ -3,6 +3,7 @@
 // real scans alone (false detections).
 
 #include "registration/targets/checkerboard_target.hpp"
+#include "core/constants.hpp"
 #include "registration/targets/sphere_target.hpp"
 
 #include "io/point_cloud_io.hpp"
@@ -27,8 +28,6 @@ namespace {
 
 using namespace georeg;
 using namespace georeg::simulation;
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 
 void record(const std::string& key, double value) {
   std::ostringstream text;
@@ -49,11 +48,11 @@ std::vector<Eigen::Vector3d> clear_directions(const io::PointCloud& cloud, const
     bool found = false;
     for (const double el : {-2.0, 2.0, 6.0, 13.0, 16.0}) {
       for (int az = 0; az < 360 && !found; ++az) {
-        const double a = (az * 37 % 360) * kDeg;  // spread the choices around the scanner
-        const Eigen::Vector3d d(std::cos(el * kDeg) * std::cos(a), std::cos(el * kDeg) * std::sin(a), std::sin(el * kDeg));
-        if (std::any_of(used.begin(), used.end(), [&](const Eigen::Vector3d& u) { return u.dot(d) > std::cos(5.0 * kDeg); }))
+        const double a = (az * 37 % 360) * kRadPerDeg;  // spread the choices around the scanner
+        const Eigen::Vector3d d(std::cos(el * kRadPerDeg) * std::cos(a), std::cos(el * kRadPerDeg) * std::sin(a), std::sin(el * kRadPerDeg));
+        if (std::any_of(used.begin(), used.end(), [&](const Eigen::Vector3d& u) { return u.dot(d) > std::cos(5.0 * kRadPerDeg); }))
           continue;
-        if (test::clear_range(cloud, d, 2.0 * kDeg) < range + 1.0) continue;
+        if (test::clear_range(cloud, d, 2.0 * kRadPerDeg) < range + 1.0) continue;
         used.push_back(d), out.push_back(d), found = true;
       }
       if (found) break;
@@ -93,8 +92,8 @@ SimulatedTargets simulate(const io::PointCloud& real, std::uint64_t seed, double
       b.id = static_cast<int>(k);
       b.centre = range * dirs[k];
       // Facing the scanner, turned 20 deg about the vertical: an oblique view.
-      b.normal = Eigen::AngleAxisd(20.0 * kDeg, Eigen::Vector3d::UnitZ()) * (-dirs[k]);
-      b.up_hint = Eigen::AngleAxisd(board_roll_deg * kDeg, b.normal) * Eigen::Vector3d::UnitZ();
+      b.normal = Eigen::AngleAxisd(20.0 * kRadPerDeg, Eigen::Vector3d::UnitZ()) * (-dirs[k]);
+      b.up_hint = Eigen::AngleAxisd(board_roll_deg * kRadPerDeg, b.normal) * Eigen::Vector3d::UnitZ();
       t.boards.push_back(b);
     }
   }
@@ -325,7 +324,7 @@ TEST(CheckerboardDetection, TargetsSimulatedIntoRealScans) {
   record("board_detection_rate", rate);
   record("board_centre_rms_mm", 1e3 * rms);
   record("board_centre_worst_mm", 1e3 * worst);
-  record("board_normal_rms_deg", std::sqrt(normal_ss / std::max<std::size_t>(detected, 1)) / kDeg);
+  record("board_normal_rms_deg", std::sqrt(normal_ss / std::max<std::size_t>(detected, 1)) / kRadPerDeg);
   record("board_false_detections_with_targets", static_cast<double>(false_detections));
   record("board_time_per_scan_ms", time_ms / scans);
   EXPECT_EQ(rate, 1.0);

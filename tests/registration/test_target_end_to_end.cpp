@@ -11,6 +11,7 @@
 // Both scans are treated as static, scanner at their frame origin.
 
 #include "io/matrix_text.hpp"
+#include "core/constants.hpp"
 #include "io/point_cloud_io.hpp"
 #include "pipeline/simulation/simulate_targets.hpp"
 #include "registration/targets/checkerboard_target.hpp"
@@ -37,8 +38,6 @@ using namespace georeg;
 using namespace georeg::simulation;
 namespace reg = georeg::registration;
 namespace pl = georeg::simulation;
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 
 void record(const std::string& key, double value) {
   char buf[32];
@@ -58,14 +57,14 @@ std::vector<Eigen::Vector3d> clear_positions(const io::PointCloud& target, const
     bool found = false;
     for (const double el : {-2.0, 2.0, 6.0, 13.0, 16.0}) {
       for (int az = 0; az < 360 && !found; ++az) {
-        const double a = (az * 37 % 360) * kDeg;
-        const Eigen::Vector3d d(std::cos(el * kDeg) * std::cos(a), std::cos(el * kDeg) * std::sin(a), std::sin(el * kDeg));
-        if (std::any_of(used.begin(), used.end(), [&](const Eigen::Vector3d& u) { return u.dot(d) > std::cos(5.0 * kDeg); }))
+        const double a = (az * 37 % 360) * kRadPerDeg;
+        const Eigen::Vector3d d(std::cos(el * kRadPerDeg) * std::cos(a), std::cos(el * kRadPerDeg) * std::sin(a), std::sin(el * kRadPerDeg));
+        if (std::any_of(used.begin(), used.end(), [&](const Eigen::Vector3d& u) { return u.dot(d) > std::cos(5.0 * kRadPerDeg); }))
           continue;
         const Eigen::Vector3d p = range * d;
-        if (test::clear_range(target, d, 2.0 * kDeg) < range + 1.0) continue;
+        if (test::clear_range(target, d, 2.0 * kRadPerDeg) < range + 1.0) continue;
         const Eigen::Vector3d q = T_inv * p;
-        if (test::clear_range(source, q.normalized(), 2.0 * kDeg) < q.norm() + 1.0) continue;
+        if (test::clear_range(source, q.normalized(), 2.0 * kRadPerDeg) < q.norm() + 1.0) continue;
         used.push_back(d), out.push_back(p), found = true;
       }
       if (found) break;
@@ -109,8 +108,8 @@ TEST(TargetEndToEnd, SimulatedIntoRealPairDetectMatchAdjustSnoop) {
       pl::CheckerboardTarget b;
       b.id = 10 + static_cast<int>(k - sphere_ranges.size());
       b.centre = pos[k];
-      b.normal = Eigen::AngleAxisd(20.0 * kDeg, Eigen::Vector3d::UnitZ()) * (-pos[k].normalized());
-      b.up_hint = Eigen::AngleAxisd(30.0 * kDeg, b.normal) * Eigen::Vector3d::UnitZ();
+      b.normal = Eigen::AngleAxisd(20.0 * kRadPerDeg, Eigen::Vector3d::UnitZ()) * (-pos[k].normalized());
+      b.up_hint = Eigen::AngleAxisd(30.0 * kRadPerDeg, b.normal) * Eigen::Vector3d::UnitZ();
       brd_t.push_back(b);
       b.centre = T_inv * b.centre;
       b.normal = T_inv.linear() * b.normal;

@@ -2,6 +2,7 @@
 // and on the real comma2k19 drive against the values its reference implies (folder README).
 
 #include "support/data.hpp"
+#include "core/constants.hpp"
 #include "trajectory/calibration/baseline_calibration.hpp"
 #include "trajectory/geodesy/geodesy.hpp"
 #include "io/npy.hpp"
@@ -30,7 +31,7 @@ TEST(SensorErrorModel, LinearModelInclinationAndLeverArm) {
   EXPECT_DOUBLE_EQ(m.correct(10.0), 1.01 * 10.0 - 0.2);
   EXPECT_NEAR(m.correct(m.raw_for(3.7)), 3.7, 1e-15);
   EXPECT_NEAR(correct_inclination(0.5, 0.05), 0.5 - kStandardGravity * 0.05, 1e-15);
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(georeg::kPi / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Vector3d ref = reduce_lever_arm(Eigen::Vector3d(10, 20, 3), R, Eigen::Vector3d(1.0, 0.0, 1.5));
   EXPECT_LT((ref - Eigen::Vector3d(10, 19, 1.5)).norm(), 1e-12);
 }
@@ -90,7 +91,7 @@ TEST(BaselineCalibration, Comma2k19OdometerScaleAndGyroOffset) {
   for (std::size_t i = 0; i < fix.rows(); ++i) {
     const Enu p = frame.from_geodetic(Geodetic::from_degrees(fix.at(i, 0), fix.at(i, 1), fix.at(i, 4)));
     en.emplace_back(p.enu_m.x(), p.enu_m.y());
-    course.push_back(fix.at(i, 5) * M_PI / 180.0);
+    course.push_back(fix.at(i, 5) * georeg::kPi / 180.0);
   }
   const TimeSeries<1> can = scalar_series("can_speed", comma("processed_log/CAN/speed/t").column(),
                                           comma("processed_log/CAN/speed/value").column());
@@ -123,7 +124,7 @@ TEST(BaselineCalibration, Comma2k19OdometerScaleAndGyroOffset) {
     if (t_imu[k] >= t_ref.front() && t_imu[k + 1] <= t_ref.back()) integral += 0.5 * (gyro_down[k] + gyro_down[k + 1]) * (t_imu[k + 1] - t_imu[k]);
   }
   double d_heading = 0.0;
-  for (std::size_t i = 1; i < heading.size(); ++i) d_heading += std::remainder(heading[i] - heading[i - 1], 2 * M_PI);
+  for (std::size_t i = 1; i < heading.size(); ++i) d_heading += std::remainder(heading[i] - heading[i - 1], 2 * georeg::kPi);
   const double reference_offset = (integral - d_heading) / (t_ref.back() - t_ref.front());
   RecordProperty("gyro_z_offset", std::to_string(offset.value) + " +- " + std::to_string(offset.sigma_mean) +
                                       " rad/s, reference " + std::to_string(reference_offset));

@@ -5,6 +5,7 @@
 // fused reference, whose horizontal RMS the dataset README states (1.47 m at t_boot_s).
 
 #include "trajectory/poses/evaluate.hpp"
+#include "core/constants.hpp"
 #include "trajectory/poses/navigation_solution.hpp"
 #include "trajectory/poses/pose_trajectory_io.hpp"
 
@@ -20,8 +21,6 @@ namespace gt = georeg::trajectory;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 
 gt::WorldFrame local_enu() {
   gt::WorldFrame w;
@@ -44,9 +43,9 @@ gt::PoseTrajectory circle_drive(double duration_s = 60.0, double radius_m = 50.0
     const double a = w * s;  // counter-clockwise from east
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.translation() = Eigen::Vector3d(20.0 + radius_m * std::cos(a), -30.0 + radius_m * std::sin(a), 5.0 + 0.01 * s);
-    const double heading = std::fmod(2 * kPi + kPi / 2 - (a + kPi / 2), 2 * kPi);  // tangent direction
+    const double heading = std::fmod(2 * georeg::kPi + georeg::kPi / 2 - (a + georeg::kPi / 2), 2 * georeg::kPi);  // tangent direction
     T.linear() = gt::R_world_level(t.world, T.translation()) *
-                 gt::R_level_body_from_rph(Eigen::Vector3d(2 * kDeg * std::sin(0.1 * s), 1 * kDeg, heading));
+                 gt::R_level_body_from_rph(Eigen::Vector3d(2 * georeg::kRadPerDeg * std::sin(0.1 * s), 1 * georeg::kRadPerDeg, heading));
     t.t_s.push_back(t0 + s);
     t.T_world_body.push_back(T);
   }
@@ -123,7 +122,7 @@ TEST(Evaluate, AlongAndCrossTrackOnAStraightNorthboundDrive) {
 
 TEST(Evaluate, RotationAboutTheOriginGivesKnownErrors) {
   const gt::PoseTrajectory ref = circle_drive();
-  const double theta = 2.0 * kDeg;
+  const double theta = 2.0 * georeg::kRadPerDeg;
   Eigen::Isometry3d R = Eigen::Isometry3d::Identity();
   R.linear() = Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const gt::PoseTrajectory est = transformed(ref, R);
@@ -213,7 +212,7 @@ TEST(Evaluate, RelativeErrorsOfADrift) {
   const gt::PoseTrajectory ref = circle_drive();
   gt::PoseTrajectory est = ref;
   const Eigen::Vector3d drift_mps(0.03, -0.04, 0.0);  // 5 cm/s
-  const double yaw_rate = 0.1 * kDeg;                 // 0.1 deg/s heading drift
+  const double yaw_rate = 0.1 * georeg::kRadPerDeg;                 // 0.1 deg/s heading drift
   for (std::size_t i = 0; i < est.size(); ++i) {
     const double s = est.t_s[i] - est.t_s.front();
     est.T_world_body[i].translation() += drift_mps * s;
@@ -285,7 +284,7 @@ TEST(Evaluate, AnUnstatedFrameIsTakenToBeTheOthers) {
 TEST(Evaluate, ReferenceOfAnotherBodyWithItsCalibration) {
   const gt::PoseTrajectory imu = circle_drive();
   Eigen::Isometry3d T_imu_cam = Eigen::Isometry3d::Identity();
-  T_imu_cam.linear() = Eigen::AngleAxisd(1.0 * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T_imu_cam.linear() = Eigen::AngleAxisd(1.0 * georeg::kRadPerDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   T_imu_cam.translation() = Eigen::Vector3d(0.4, 0.0, 0.3);
   gt::PoseTrajectory cam = imu;
   for (auto& T : cam.T_world_body) T = T * T_imu_cam;

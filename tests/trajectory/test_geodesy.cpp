@@ -5,6 +5,7 @@
 
 #include "trajectory/geodesy/geodesy.hpp"
 
+#include "core/constants.hpp"
 #include "support/data.hpp"
 
 #include <GeographicLib/TransverseMercator.hpp>
@@ -25,8 +26,6 @@ namespace gt = georeg::trajectory;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kRadPerDeg = kPi / 180;
 constexpr double kWgs84A_m = 6378137.0;
 constexpr double kWgs84F = 1 / 298.257223563;
 constexpr double kUtmFalseEasting_m = 500000.0;
@@ -51,7 +50,7 @@ std::vector<std::vector<double>> read_table(const std::string& path, std::size_t
 
 /// Difference of two angles in degrees, reduced to [-180, 180] (azimuths and longitudes wrap).
 double angle_diff_deg(double a_deg, double b_deg) { return std::remainder(a_deg - b_deg, 360.0); }
-double angle_diff_rad(double a_rad, double b_rad) { return std::remainder(a_rad - b_rad, 2 * kPi); }
+double angle_diff_rad(double a_rad, double b_rad) { return std::remainder(a_rad - b_rad, 2 * georeg::kPi); }
 
 /// Largest |error| of one named check, printed at the end of the test that owns it.
 struct MaxError {
@@ -119,7 +118,7 @@ TEST(Geodesy, UtmReproducesKarneyPointsInAllQuadrants) {
         ASSERT_EQ(utm.zone.north, north);
         ee.add(utm.easting_m - (kUtmFalseEasting_m + lon_sign * r[2]));
         en.add(utm.northing_m - (north ? r[3] : kUtmFalseNorthingSouth_m - r[3]));
-        eg.add(utm.convergence_rad / kRadPerDeg - lat_sign * lon_sign * r[4]);
+        eg.add(utm.convergence_rad / georeg::kRadPerDeg - lat_sign * lon_sign * r[4]);
         ek.add(utm.scale - r[5]);
         EXPECT_EQ(utm.height_m, 123.0);
 
@@ -171,8 +170,8 @@ TEST(Geodesy, GeodesicInverseAndDirectReproduceKarneyLines) {
 
     const gt::GeodesicInverse inv = gt::geodesic_inverse(p1, p2);
     es.add(inv.distance_m - r[6]);
-    const double da1 = angle_diff_deg(inv.azimuth1_rad / kRadPerDeg, r[2]);
-    const double da2 = angle_diff_deg(inv.azimuth2_rad / kRadPerDeg, r[5]);
+    const double da1 = angle_diff_deg(inv.azimuth1_rad / georeg::kRadPerDeg, r[2]);
+    const double da2 = angle_diff_deg(inv.azimuth2_rad / georeg::kRadPerDeg, r[5]);
     if (std::abs(r[8]) >= kConditionedM12_m) {
       ea1.add(da1), ea2.add(da2);
     } else {
@@ -183,12 +182,12 @@ TEST(Geodesy, GeodesicInverseAndDirectReproduceKarneyLines) {
     earrive.add(arrived.lat_deg() - r[3]);
     earrive.add(angle_diff_deg(arrived.lon_deg(), r[4]) * cos_lat2);
 
-    const gt::GeodesicDirect dir = gt::geodesic_direct(p1, r[2] * kRadPerDeg, r[6]);
+    const gt::GeodesicDirect dir = gt::geodesic_direct(p1, r[2] * georeg::kRadPerDeg, r[6]);
     const double dlon = angle_diff_deg(dir.end.lon_deg(), r[4]);
     elat.add(dir.end.lat_deg() - r[3]);
     elon.add(dlon * cos_lat2);
     elonraw.add(dlon);
-    eda2.add(angle_diff_deg(dir.azimuth2_rad / kRadPerDeg, r[5]) - dlon * sin_lat2);
+    eda2.add(angle_diff_deg(dir.azimuth2_rad / georeg::kRadPerDeg, r[5]) - dlon * sin_lat2);
   }
   EXPECT_EQ(ill_conditioned, 14);
   EXPECT_LT(eill.max, 1e-4);  // still the reference's geodesic, not e.g. its mirror image
@@ -382,7 +381,7 @@ TEST(Geodesy, GridBearingIsAzimuthMinusConvergence) {
     const gt::Utm here = gt::geodetic_to_utm(point);
     ASSERT_GT(std::abs(here.convergence_rad), 1e-3);
     for (const double azimuth_deg : {0.0, 30.0, 90.0, 135.0, -160.0, 200.0, 315.0}) {
-      const double azimuth_rad = azimuth_deg * kRadPerDeg;
+      const double azimuth_rad = azimuth_deg * georeg::kRadPerDeg;
       auto grid_step = [&](double distance_m) {
         return gt::geodetic_to_utm(gt::geodesic_direct(point, azimuth_rad, distance_m).end, here.zone.number);
       };
@@ -390,8 +389,8 @@ TEST(Geodesy, GridBearingIsAzimuthMinusConvergence) {
       const double numeric_rad = std::atan2(ahead.easting_m - behind.easting_m, ahead.northing_m - behind.northing_m);
       const double bearing_rad = gt::grid_bearing_from_azimuth_rad(azimuth_rad, here.convergence_rad);
       eb.add(angle_diff_rad(bearing_rad, numeric_rad));
-      EXPECT_GT(bearing_rad, -kPi);
-      EXPECT_LE(bearing_rad, kPi);
+      EXPECT_GT(bearing_rad, -georeg::kPi);
+      EXPECT_LE(bearing_rad, georeg::kPi);
       EXPECT_NEAR(angle_diff_rad(gt::azimuth_from_grid_bearing_rad(bearing_rad, here.convergence_rad), azimuth_rad),
                   0.0, 1e-15);
     }

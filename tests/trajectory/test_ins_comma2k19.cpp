@@ -2,6 +2,7 @@
 // camera reference (folder README): accuracy, outage bridging, outlier handling.
 
 #include "io/sensor_csv.hpp"
+#include "core/constants.hpp"
 #include "pipeline/sensor_calibration.hpp"
 #include "support/data.hpp"
 #include "trajectory/ins/ins_filter.hpp"
@@ -116,7 +117,7 @@ TEST(InsComma2k19, FilterAndSmootherAgainstReference) {
   RecordProperty("smoothed_heading_rms_deg", std::to_string(smoothed.heading_rms_deg));
   RecordProperty("gnss_latency_s", std::to_string(n.gnss_latency_s));
   RecordProperty("odometer_scale_error", std::to_string(n.odometer_scale_error));
-  RecordProperty("mount_pitch_deg", std::to_string(n.mount_pitch_yaw.x() * 180 / M_PI));
+  RecordProperty("mount_pitch_deg", std::to_string(n.mount_pitch_yaw.x() * 180 / kPi));
   EXPECT_LE(smoothed.h_rms, 0.5);
   EXPECT_LE(smoothed.max_h, 1.0);
   EXPECT_LE(forward.h_rms, 0.6);
@@ -128,7 +129,7 @@ TEST(InsComma2k19, FilterAndSmootherAgainstReference) {
   // Calibration states from the sensors: CAN speed is ~0.9 % low (README: 0.9914), the device
   // is pitched 3-4 deg in the car.
   EXPECT_NEAR(n.odometer_scale_error, 0.0087, 0.002);
-  EXPECT_NEAR(n.mount_pitch_yaw.x() * 180 / M_PI, -3.5, 1.0);
+  EXPECT_NEAR(n.mount_pitch_yaw.x() * 180 / kPi, -3.5, 1.0);
 }
 
 TEST(InsComma2k19, BridgesTwentySecondGnssOutage) {
@@ -158,7 +159,7 @@ TEST(InsComma2k19, DisplacedFixesAreFlaggedAndExcluded) {
   const double clean_rms = evaluate(clean, ref).h_rms;
 
   std::mt19937_64 rng(2026);
-  std::uniform_real_distribution<double> magnitude(5.0, 30.0), direction(-M_PI, M_PI);
+  std::uniform_real_distribution<double> magnitude(5.0, 30.0), direction(-kPi, kPi);
   std::vector<std::size_t> displaced;
   for (std::size_t k = 0; k < 10; ++k) {
     const std::size_t i = 30 + k * 52;  // spread over the drive, after the alignment

@@ -7,6 +7,7 @@
 //    displaced fixes that data snooping must find and exclude.
 
 #include "trajectory/poses/pose_trajectory_io.hpp"
+#include "core/constants.hpp"
 #include "pipeline/sensor_calibration.hpp"
 #include "support/data.hpp"
 #include "core/distributions.hpp"
@@ -285,7 +286,7 @@ RealRun run_comma(PlanarModelKind kind, const std::vector<std::pair<std::size_t,
   }
   // Start at the first fix: position from it, heading from its course, speed from its Doppler.
   const double t0 = fix_time[0];
-  const double heading = M_PI / 2.0 - c.gnss.course_deg[0] * M_PI / 180.0;
+  const double heading = georeg::kPi / 2.0 - c.gnss.course_deg[0] * georeg::kPi / 180.0;
   const Eigen::VectorXd x0 = model.make_state(obs[0].z, heading, c.gnss.speed_mps[0], 0.0);
   Eigen::VectorXd P0d(model.dim());
   if (model.dim() == 4) P0d << 1.0, 1.0, 1.0, 1.0;
@@ -351,7 +352,7 @@ TEST(PlanarFilter, Comma2k19DisplacedFixesAreExcluded) {
   // slot), each displaced 5-30 m in a seeded direction.
   std::vector<std::pair<std::size_t, Eigen::Vector2d>> displace;
   std::uniform_int_distribution<std::size_t> jitter(0, 20);
-  std::uniform_real_distribution<double> mag(5.0, 30.0), dir(0.0, 2.0 * M_PI);
+  std::uniform_real_distribution<double> mag(5.0, 30.0), dir(0.0, 2.0 * georeg::kPi);
   for (std::size_t k = 0; k < 10; ++k) {
     const std::size_t i = 50 + 48 * k + jitter(rng);
     ASSERT_LT(i, c.gnss.t_s.size());

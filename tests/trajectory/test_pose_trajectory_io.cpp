@@ -6,6 +6,7 @@
 // files.
 
 #include "support/scratch_dir.hpp"
+#include "core/constants.hpp"
 #include "trajectory/poses/navigation_solution.hpp"
 #include "trajectory/poses/pose_trajectory_io.hpp"
 
@@ -27,8 +28,6 @@ namespace gt = georeg::trajectory;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 
 class TrajectoryIo : public ::testing::Test {
  protected:
@@ -108,7 +107,7 @@ TEST(AttitudeConvention, MatchesTheNedFrdTextbookFormAndTheAxes) {
   for (double r : {-170.0, -30.0, 0.0, 12.5, 179.0})
     for (double p : {-80.0, -5.0, 0.0, 33.0, 89.0})
       for (double h : {0.0, 0.001, 45.0, 181.0, 359.999}) {
-        const Eigen::Vector3d rph(r * kDeg, p * kDeg, h * kDeg);
+        const Eigen::Vector3d rph(r * georeg::kRadPerDeg, p * georeg::kRadPerDeg, h * georeg::kRadPerDeg);
         const Eigen::Matrix3d R_ned_frd = (Eigen::AngleAxisd(rph.z(), Eigen::Vector3d::UnitZ()) *
                                            Eigen::AngleAxisd(rph.y(), Eigen::Vector3d::UnitY()) *
                                            Eigen::AngleAxisd(rph.x(), Eigen::Vector3d::UnitX()))
@@ -123,43 +122,43 @@ TEST(AttitudeConvention, MatchesTheNedFrdTextbookFormAndTheAxes) {
         const Eigen::Vector3d back = gt::rph_from_R_level_body(R);
         EXPECT_NEAR(back.x(), rph.x(), 1e-13);
         EXPECT_NEAR(back.y(), rph.y(), 1e-13);
-        EXPECT_NEAR(std::remainder(back.z() - rph.z(), 2 * kPi), 0.0, 1e-13);
+        EXPECT_NEAR(std::remainder(back.z() - rph.z(), 2 * georeg::kPi), 0.0, 1e-13);
         EXPECT_GE(back.z(), 0.0);
-        EXPECT_LT(back.z(), 2 * kPi);
+        EXPECT_LT(back.z(), 2 * georeg::kPi);
       }
   // Plain words: heading 90 deg faces east; pitch +10 deg raises the nose; roll +10 deg lowers the
   // right side (raises the left, the body +y axis).
-  EXPECT_LT((gt::R_level_body_from_rph({0, 0, 90 * kDeg}).col(0) - Eigen::Vector3d::UnitX()).norm(), 1e-15);
-  EXPECT_GT(gt::R_level_body_from_rph({0, 10 * kDeg, 0}).col(0).z(), 0.17);
-  EXPECT_GT(gt::R_level_body_from_rph({10 * kDeg, 0, 0}).col(1).z(), 0.17);
+  EXPECT_LT((gt::R_level_body_from_rph({0, 0, 90 * georeg::kRadPerDeg}).col(0) - Eigen::Vector3d::UnitX()).norm(), 1e-15);
+  EXPECT_GT(gt::R_level_body_from_rph({0, 10 * georeg::kRadPerDeg, 0}).col(0).z(), 0.17);
+  EXPECT_GT(gt::R_level_body_from_rph({10 * georeg::kRadPerDeg, 0, 0}).col(1).z(), 0.17);
   // Gimbal lock: the yaw survives.
-  const Eigen::Vector3d lock = gt::rph_from_R_level_body(gt::R_level_body_from_rph({0, 90 * kDeg, 30 * kDeg}));
-  EXPECT_NEAR(lock.z(), 30 * kDeg, 1e-7);
+  const Eigen::Vector3d lock = gt::rph_from_R_level_body(gt::R_level_body_from_rph({0, 90 * georeg::kRadPerDeg, 30 * georeg::kRadPerDeg}));
+  EXPECT_NEAR(lock.z(), 30 * georeg::kRadPerDeg, 1e-7);
 }
 
 TEST(AttitudeConvention, UtmHeadingIsTrueHeadingThroughTheGridConvergence) {
   // A point 1.2 deg east of zone 10's central meridian (-123 deg): gamma ~ +0.73 deg.
   const gt::Geodetic g = gt::Geodetic::from_degrees(37.72, -121.8, 30.0);
   const gt::Utm u = gt::geodetic_to_utm(g, 10);
-  ASSERT_GT(u.convergence_rad, 0.5 * kDeg);
+  ASSERT_GT(u.convergence_rad, 0.5 * georeg::kRadPerDeg);
   gt::NavigationSolution s;
   s.world = utm10();
   gt::NavigationEpoch e;
   e.position_m = Eigen::Vector3d(u.easting_m, u.northing_m, u.height_m);
-  e.rph_rad = Eigen::Vector3d(0, 0, 10 * kDeg);  // true heading 10 deg
+  e.rph_rad = Eigen::Vector3d(0, 0, 10 * georeg::kRadPerDeg);  // true heading 10 deg
   s.epochs.push_back(e);
   const gt::PoseTrajectory t = gt::to_pose_trajectory(s);
   const Eigen::Vector3d x = t.T_world_body[0].linear().col(0);
   const double bearing = std::atan2(x.x(), x.y());  // on the grid
-  EXPECT_NEAR(bearing, gt::grid_bearing_from_azimuth_rad(10 * kDeg, u.convergence_rad), 1e-12);
+  EXPECT_NEAR(bearing, gt::grid_bearing_from_azimuth_rad(10 * georeg::kRadPerDeg, u.convergence_rad), 1e-12);
   // The same pose in a local ENU at the point faces true azimuth 10 deg.
   gt::WorldFrame here;
   here.kind = gt::WorldFrame::Kind::LocalEnu;
   here.origin = g;
   const Eigen::Vector3d xe = gt::to_world_frame(t, here).T_world_body[0].linear().col(0);
-  EXPECT_NEAR(std::atan2(xe.x(), xe.y()), 10 * kDeg, 1e-9);
+  EXPECT_NEAR(std::atan2(xe.x(), xe.y()), 10 * georeg::kRadPerDeg, 1e-9);
   // And back to the navigation solution: 10 deg again.
-  EXPECT_NEAR(gt::to_navigation_solution(t).epochs[0].rph_rad.z(), 10 * kDeg, 1e-12);
+  EXPECT_NEAR(gt::to_navigation_solution(t).epochs[0].rph_rad.z(), 10 * georeg::kRadPerDeg, 1e-12);
 }
 
 TEST(WorldFrames, ConversionsRoundTripAndStrings) {
@@ -280,7 +279,7 @@ TEST_F(TrajectoryIo, CsvRoundTripOfEveryField) {
       e.velocity_mps = Eigen::Vector3d(u(rng) * 20, -u(rng), u(rng) * 0.1);
       e.sigma_position_m = Eigen::Vector3d(u(rng), u(rng), u(rng));
       e.sigma_velocity_mps = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.1;
-      e.sigma_rph_rad = Eigen::Vector3d(u(rng), u(rng), u(rng)) * kDeg;
+      e.sigma_rph_rad = Eigen::Vector3d(u(rng), u(rng), u(rng)) * georeg::kRadPerDeg;
     }
     s.epochs[4].velocity_mps.setConstant(std::numeric_limits<double>::quiet_NaN());  // unknown: empty fields
     gt::write_navigation_csv(path("nav.csv"), s);
@@ -437,9 +436,9 @@ TEST(TrajectoryIoReal, Comma2k19ReferenceAndFixes) {
   }
   EXPECT_GT(min_cos, 0.99);
   for (const gt::NavigationEpoch& e : nav.epochs) {
-    EXPECT_LT(std::abs(std::remainder(e.rph_rad.z(), 2 * kPi)), 25 * kDeg);
-    EXPECT_LT(std::abs(e.rph_rad.y()), 8 * kDeg);  // README: pitch -6.2 .. -0.3 deg
-    EXPECT_LT(std::abs(e.rph_rad.x()), 5 * kDeg);
+    EXPECT_LT(std::abs(std::remainder(e.rph_rad.z(), 2 * georeg::kPi)), 25 * georeg::kRadPerDeg);
+    EXPECT_LT(std::abs(e.rph_rad.y()), 8 * georeg::kRadPerDeg);  // README: pitch -6.2 .. -0.3 deg
+    EXPECT_LT(std::abs(e.rph_rad.x()), 5 * georeg::kRadPerDeg);
   }
   const gt::PoseTrajectory fixes = gt::read_comma2k19_gnss_csv(dir + "gnss_ublox_fix.csv");
   ASSERT_EQ(fixes.size(), 579u);

@@ -4,6 +4,7 @@
 // runs are reproducible from the seed; the files read back through the example column maps.
 
 #include "support/scratch_dir.hpp"
+#include "core/constants.hpp"
 #include "io/sensor_csv.hpp"
 #include "support/data.hpp"
 #include "pipeline/simulation/simulate.hpp"
@@ -30,7 +31,6 @@ void PrintTo(PathShape shape, std::ostream* os) { *os << to_string(shape); }
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 void record(const std::string& key, double value) {
   std::ostringstream text;
@@ -182,7 +182,7 @@ TEST(ReferencePath, NonHolonomicSmoothAndShaped) {
   o.stationary_s = 0.0;
   o.ramp_s = 1e-3;
   o.speed_mps = 1.0;
-  o.duration_s = 2.0 * kPi * 2.404825557695773 * o.radius_m + 1.0;
+  o.duration_s = 2.0 * georeg::kPi * 2.404825557695773 * o.radius_m + 1.0;
   const ReferencePath eight(o);
   const double period_t = o.duration_s - 1.0 + 0.5 * o.ramp_s;  // the ramp loses half its duration
   const double closure = eight.state_at(period_t).p_t.norm();

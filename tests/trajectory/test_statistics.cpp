@@ -2,6 +2,7 @@
 // coverage of the confidence intervals by Monte Carlo, and the interval reduction on exact data.
 
 #include "support/scratch_dir.hpp"
+#include "core/constants.hpp"
 #include "core/distributions.hpp"
 #include "trajectory/time/interval_statistics.hpp"
 
@@ -43,7 +44,7 @@ TEST(Distributions, IncompleteBetaClosedForms) {
 
 TEST(Distributions, StudentTQuantileMatchesClosedFormsAndTables) {
   for (double p : {0.001, 0.025, 0.1, 0.3, 0.6, 0.9, 0.975, 0.9995}) {
-    EXPECT_NEAR(georeg::student_t_quantile(p, 1.0), std::tan(M_PI * (p - 0.5)), 1e-9 * std::max(1.0, std::abs(std::tan(M_PI * (p - 0.5)))));
+    EXPECT_NEAR(georeg::student_t_quantile(p, 1.0), std::tan(georeg::kPi * (p - 0.5)), 1e-9 * std::max(1.0, std::abs(std::tan(georeg::kPi * (p - 0.5)))));
     EXPECT_NEAR(georeg::student_t_quantile(p, 2.0), (2 * p - 1) / std::sqrt(2 * p * (1 - p)), 1e-10);
     for (double dof : {3.0, 7.5, 29.0, 200.0}) {
       EXPECT_NEAR(georeg::student_t_cdf(georeg::student_t_quantile(p, dof), dof), p, 1e-12) << "p " << p << " dof " << dof;

@@ -5,6 +5,7 @@
 // speed stream as real data. Figures that matter are printed.
 
 #include "support/expect_error.hpp"
+#include "core/constants.hpp"
 #include "support/scratch_dir.hpp"
 #include "trajectory/time/interpolation.hpp"
 #include "trajectory/time/latency.hpp"
@@ -34,7 +35,6 @@ namespace gt = georeg::trajectory;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 /// Rotation angle [rad] between two unit quaternions (q and -q equal).
 double angle_between(const Eigen::Quaterniond& p, const Eigen::Quaterniond& q) {
@@ -328,12 +328,12 @@ struct SineSumSignal {
   double phase[3];
   explicit SineSumSignal(std::uint32_t seed) {
     std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> u(0, 2 * kPi);
+    std::uniform_real_distribution<double> u(0, 2 * georeg::kPi);
     for (double& p : phase) p = u(rng);
   }
   double operator()(double t) const {
-    return 15.0 + 2.0 * std::sin(2 * kPi * 0.13 * t + phase[0]) +
-           1.0 * std::sin(2 * kPi * 0.37 * t + phase[1]) + 0.5 * std::sin(2 * kPi * 0.71 * t + phase[2]);
+    return 15.0 + 2.0 * std::sin(2 * georeg::kPi * 0.13 * t + phase[0]) +
+           1.0 * std::sin(2 * georeg::kPi * 0.37 * t + phase[1]) + 0.5 * std::sin(2 * georeg::kPi * 0.71 * t + phase[2]);
   }
 };
 

@@ -1,5 +1,7 @@
 #include "trajectory/calibration/baseline_calibration.hpp"
 
+#include "core/constants.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -88,7 +90,7 @@ CalibrationEstimate gyro_z_offset_from_gnss(const std::vector<double>& t_s, cons
     if (dt < duration_s) break;
     if (t_s[start] >= yaw_rate_radps.start_s() && t_s[end] <= yaw_rate_radps.end_s()) {
       // Azimuth change wrapped to (-pi, pi]: baselines are short enough not to turn further.
-      const double d_az = std::remainder(course_rad[end] - course_rad[start], 2.0 * M_PI);
+      const double d_az = std::remainder(course_rad[end] - course_rad[start], 2.0 * kPi);
       offsets.push_back((integrate(yaw_rate_radps, t_s[start], t_s[end]) - d_az) / dt);
     }
     start = end;

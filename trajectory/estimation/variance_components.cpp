@@ -1,5 +1,6 @@
 #include "trajectory/estimation/variance_components.hpp"
 
+#include "core/enum_names.hpp"
 #include "core/options.hpp"
 #include "io/atomic_file.hpp"
 #include "core/distributions.hpp"
@@ -11,16 +12,17 @@
 
 namespace georeg::trajectory {
 
-const char* to_string(ObservationGroup group) {
-  switch (group) {
-    case ObservationGroup::GnssPosition: return "gnss_position";
-    case ObservationGroup::GnssVelocity: return "gnss_velocity";
-    case ObservationGroup::OdometerSpeed: return "odometer_speed";
-    case ObservationGroup::NonHolonomic: return "non_holonomic";
-    case ObservationGroup::Zupt: return "zupt";
-  }
-  return "?";
-}
+namespace {
+constexpr EnumName<ObservationGroup> kObservationGroupNames[] = {
+    {ObservationGroup::GnssPosition, "gnss_position"},
+    {ObservationGroup::GnssVelocity, "gnss_velocity"},
+    {ObservationGroup::OdometerSpeed, "odometer_speed"},
+    {ObservationGroup::NonHolonomic, "non_holonomic"},
+    {ObservationGroup::Zupt, "zupt"},
+};
+}  // namespace
+
+const char* to_string(ObservationGroup value) { return enum_name(kObservationGroupNames, value); }
 
 void VarianceComponentOptions::validate() const {
   if (!(window_s > 0.0) || !std::isfinite(window_s)) throw std::invalid_argument("window_s must be finite and > 0 [s]");

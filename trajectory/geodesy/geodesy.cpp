@@ -1,5 +1,7 @@
 #include "trajectory/geodesy/geodesy.hpp"
 
+#include "core/constants.hpp"
+
 #include <GeographicLib/Constants.hpp>
 #include <GeographicLib/Geocentric.hpp>
 #include <GeographicLib/Geodesic.hpp>
@@ -16,9 +18,7 @@
 namespace georeg::trajectory {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kHalfPi = kPi / 2;
-constexpr double kRadPerDeg = kPi / 180;
 // 90 deg * kRadPerDeg may round a few ulp above kHalfPi: a pole given in degrees must stay valid.
 constexpr double kMaxLatRad = kHalfPi * (1 + 8 * std::numeric_limits<double>::epsilon());
 

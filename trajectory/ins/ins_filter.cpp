@@ -1,5 +1,7 @@
 #include "trajectory/ins/ins_filter.hpp"
 
+#include "core/constants.hpp"
+#include "core/enum_names.hpp"
 #include "core/options.hpp"
 #include "core/so3.hpp"
 #include "trajectory/poses/navigation_solution.hpp"
@@ -324,7 +326,7 @@ class ForwardFilter {
     const double alpha_chord = std::atan2(v.y(), v.x());  // counter-clockwise from east
     const double alpha0 = alpha_chord - std::atan2(S.y(), S.x());
     const double speed_h = speed_from_odometer ? speed_now : chord_speed + accel_fwd * (t0 - 0.5 * (t_a + t_f));
-    const double course = 0.5 * M_PI - (alpha0 + turned_at_t0);  // clockwise from north
+    const double course = 0.5 * kPi - (alpha0 + turned_at_t0);  // clockwise from north
     v.head<2>() = speed_h * Eigen::Vector2d(std::sin(course), std::cos(course));
     const double heading = course + opt_.mount_pitch_yaw_rad.y();
 
@@ -593,15 +595,16 @@ class ForwardFilter {
 
 }  // namespace
 
-const char* to_string(InsUpdateRecord::Sensor sensor) {
-  switch (sensor) {
-    case InsUpdateRecord::Sensor::GnssPosition: return "gnss_position";
-    case InsUpdateRecord::Sensor::GnssVelocity: return "gnss_velocity";
-    case InsUpdateRecord::Sensor::Odometer: return "odometer";
-    case InsUpdateRecord::Sensor::Zupt: return "zupt";
-  }
-  return "unknown";
-}
+namespace {
+constexpr EnumName<InsUpdateRecord::Sensor> kSensorNames[] = {
+    {InsUpdateRecord::Sensor::GnssPosition, "gnss_position"},
+    {InsUpdateRecord::Sensor::GnssVelocity, "gnss_velocity"},
+    {InsUpdateRecord::Sensor::Odometer, "odometer"},
+    {InsUpdateRecord::Sensor::Zupt, "zupt"},
+};
+}  // namespace
+
+const char* to_string(InsUpdateRecord::Sensor value) { return enum_name(kSensorNames, value); }
 
 void InsOptions::validate() const {
   require_non_negative(gyro_noise_rad_per_sqrt_s, "gyro_noise");

@@ -1,5 +1,7 @@
 #include "trajectory/planar/planar_models.hpp"
 
+#include "core/enum_names.hpp"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -226,21 +228,16 @@ class HeadingSpeedYawRate final : public PlanarModel {
 
 }  // namespace
 
-const char* to_string(PlanarModelKind kind) {
-  switch (kind) {
-    case PlanarModelKind::StraightLine: return "straight_line";
-    case PlanarModelKind::CircleDrive: return "circle_drive";
-    case PlanarModelKind::StandardKinematic: return "standard_kinematic";
-  }
-  return "?";
-}
+namespace {
+constexpr EnumName<PlanarModelKind> kPlanarModelNames[] = {
+    {PlanarModelKind::StraightLine, "straight_line"},
+    {PlanarModelKind::CircleDrive, "circle_drive"},
+    {PlanarModelKind::StandardKinematic, "standard_kinematic"},
+};
+}  // namespace
 
-PlanarModelKind parse_planar_model(const std::string& name) {
-  for (PlanarModelKind k : {PlanarModelKind::StraightLine, PlanarModelKind::CircleDrive, PlanarModelKind::StandardKinematic}) {
-    if (name == to_string(k)) return k;
-  }
-  throw std::invalid_argument("planar model '" + name + "' unknown; expected straight_line, circle_drive or standard_kinematic");
-}
+const char* to_string(PlanarModelKind value) { return enum_name(kPlanarModelNames, value); }
+PlanarModelKind parse_planar_model(std::string_view name) { return parse_enum(kPlanarModelNames, name, "planar model"); }
 
 void PlanarProcessNoise::validate() const {
   if (!(accel_psd >= 0.0) || !std::isfinite(accel_psd)) throw std::invalid_argument("accel_psd must be finite and >= 0");

@@ -39,6 +39,7 @@
 
 #include <memory>
 #include <string>
+#include <string_view>
 
 namespace georeg::trajectory {
 
@@ -47,7 +48,7 @@ enum class PlanarMeasurementKind { Position, Speed, YawRate };
 
 /// "straight_line", "circle_drive", "standard_kinematic" (parse throws std::invalid_argument).
 const char* to_string(PlanarModelKind kind);
-PlanarModelKind parse_planar_model(const std::string& name);
+PlanarModelKind parse_planar_model(std::string_view name);
 
 /// Noise of the model's continuous white disturbances.
 struct PlanarProcessNoise {

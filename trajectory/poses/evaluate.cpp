@@ -1,5 +1,7 @@
 #include "trajectory/poses/evaluate.hpp"
 
+#include "core/constants.hpp"
+#include "core/enum_names.hpp"
 #include "trajectory/time/interpolation.hpp"
 #include "trajectory/poses/navigation_solution.hpp"
 
@@ -15,8 +17,6 @@ namespace georeg::trajectory {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegPerRad = 180.0 / kPi;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double wrap_pi(double a) {
@@ -98,21 +98,17 @@ void require_consistent(const PoseTrajectory& t, const char* role) {
 
 }  // namespace
 
-const char* to_string(Alignment a) {
-  switch (a) {
-    case Alignment::None: return "none";
-    case Alignment::Se3: return "se3";
-    case Alignment::Sim3: return "sim3";
-    case Alignment::Origin: return "origin";
-  }
-  return "unknown";
-}
+namespace {
+constexpr EnumName<Alignment> kAlignmentNames[] = {
+    {Alignment::None, "none"},
+    {Alignment::Se3, "se3"},
+    {Alignment::Sim3, "sim3"},
+    {Alignment::Origin, "origin"},
+};
+}  // namespace
 
-Alignment parse_alignment(const std::string& name) {
-  for (Alignment a : {Alignment::None, Alignment::Se3, Alignment::Sim3, Alignment::Origin})
-    if (name == to_string(a)) return a;
-  throw std::invalid_argument("unknown alignment '" + name + "' (expected none, se3, sim3 or origin)");
-}
+const char* to_string(Alignment value) { return enum_name(kAlignmentNames, value); }
+Alignment parse_alignment(std::string_view name) { return parse_enum(kAlignmentNames, name, "alignment"); }
 
 void EvaluateOptions::validate() const {
   auto bad = [](const std::string& field, double v, const char* expected) {

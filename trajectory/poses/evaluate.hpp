@@ -46,6 +46,7 @@
 #include <cstddef>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace georeg::trajectory {
@@ -54,7 +55,7 @@ enum class Alignment { None, Se3, Sim3, Origin };
 /// "none", "se3", "sim3", "origin".
 const char* to_string(Alignment a);
 /// Inverse of to_string; throws std::invalid_argument listing the names.
-Alignment parse_alignment(const std::string& name);
+Alignment parse_alignment(std::string_view name);
 
 enum class DeltaUnit { Seconds, Metres };
 

@@ -1,5 +1,6 @@
 #include "trajectory/poses/navigation_solution.hpp"
 
+#include "core/constants.hpp"
 #include "io/text_parse.hpp"
 
 #include <cmath>
@@ -9,7 +10,6 @@ namespace georeg::trajectory {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 Eigen::Matrix3d Rz(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
 Eigen::Matrix3d Ry(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix(); }

@@ -1,5 +1,7 @@
 #include "trajectory/poses/pose_trajectory_io.hpp"
 
+#include "core/constants.hpp"
+#include "core/enum_names.hpp"
 #include "io/atomic_file.hpp"
 #include "io/error.hpp"
 #include "io/file_buffer.hpp"
@@ -17,9 +19,6 @@ namespace georeg::trajectory {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegPerRad = 180.0 / kPi;
-constexpr double kRadPerDeg = kPi / 180.0;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 constexpr const char* kCsvHeader =
@@ -203,24 +202,18 @@ std::string lower_extension(const std::string& path) {
 
 }  // namespace
 
-const char* to_string(TrajectoryFormat f) {
-  switch (f) {
-    case TrajectoryFormat::Tum: return "tum";
-    case TrajectoryFormat::Kitti: return "kitti";
-    case TrajectoryFormat::GeoregCsv: return "csv";
-    case TrajectoryFormat::Comma2k19: return "comma2k19";
-    case TrajectoryFormat::Comma2k19Gnss: return "comma2k19-gnss";
-  }
-  return "unknown";
-}
+namespace {
+constexpr EnumName<TrajectoryFormat> kTrajectoryFormatNames[] = {
+    {TrajectoryFormat::Tum, "tum"},
+    {TrajectoryFormat::Kitti, "kitti"},
+    {TrajectoryFormat::GeoregCsv, "csv"},
+    {TrajectoryFormat::Comma2k19, "comma2k19"},
+    {TrajectoryFormat::Comma2k19Gnss, "comma2k19-gnss"},
+};
+}  // namespace
 
-TrajectoryFormat parse_trajectory_format(const std::string& name) {
-  for (TrajectoryFormat f : {TrajectoryFormat::Tum, TrajectoryFormat::Kitti, TrajectoryFormat::GeoregCsv,
-                             TrajectoryFormat::Comma2k19, TrajectoryFormat::Comma2k19Gnss})
-    if (io::iequals(name, to_string(f))) return f;
-  throw std::invalid_argument("unknown trajectory format '" + name +
-                              "' (expected tum, kitti, csv, comma2k19 or comma2k19-gnss)");
-}
+const char* to_string(TrajectoryFormat value) { return enum_name(kTrajectoryFormatNames, value); }
+TrajectoryFormat parse_trajectory_format(std::string_view name) { return parse_enum(kTrajectoryFormatNames, name, "trajectory format"); }
 
 TrajectoryFormat trajectory_format_from_path(const std::string& path) {
   const std::string ext = lower_extension(path);

@@ -39,6 +39,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace georeg::trajectory {
 
@@ -53,7 +54,7 @@ enum class TrajectoryFormat {
 /// "tum", "kitti", "csv", "comma2k19", "comma2k19-gnss".
 const char* to_string(TrajectoryFormat format);
 /// Inverse of to_string (case-insensitive); throws std::invalid_argument listing the names.
-TrajectoryFormat parse_trajectory_format(const std::string& name);
+TrajectoryFormat parse_trajectory_format(std::string_view name);
 /// By extension (case-insensitive): .tum/.txt TUM, .kitti KITTI, .csv georeg CSV. Anything else
 /// throws io::InputError naming the file and asking for an explicit format.
 TrajectoryFormat trajectory_format_from_path(const std::string& path);

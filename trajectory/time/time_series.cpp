@@ -1,5 +1,7 @@
 #include "trajectory/time/time_series.hpp"
 
+#include "core/enum_names.hpp"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -7,15 +9,17 @@
 
 namespace georeg::trajectory {
 
-const char* to_string(TimeScale scale) {
-  switch (scale) {
-    case TimeScale::Relative: return "relative";
-    case TimeScale::Unix: return "unix";
-    case TimeScale::GpsWeekSeconds: return "gps_week_seconds";
-    case TimeScale::DeviceBoot: return "device_boot";
-  }
-  return "unknown";
-}
+namespace {
+constexpr EnumName<TimeScale> kTimeScaleNames[] = {
+    {TimeScale::Relative, "relative"},
+    {TimeScale::Unix, "unix"},
+    {TimeScale::GpsWeekSeconds, "gps_week_seconds"},
+    {TimeScale::DeviceBoot, "device_boot"},
+};
+}  // namespace
+
+const char* to_string(TimeScale value) { return enum_name(kTimeScaleNames, value); }
+TimeScale parse_time_scale(std::string_view name) { return parse_enum(kTimeScaleNames, name, "time scale"); }
 
 namespace detail {
 

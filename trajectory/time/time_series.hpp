@@ -18,6 +18,7 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace georeg::trajectory {
@@ -33,6 +34,7 @@ enum class TimeScale {
 
 /// "relative", "unix", "gps_week_seconds", "device_boot": the names used in messages and files.
 const char* to_string(TimeScale scale);
+TimeScale parse_time_scale(std::string_view name);  ///< throws std::invalid_argument naming the choices
 
 /// Samples of one stream: t_s[i] is the time of values[i]. Times are expected strictly increasing
 /// (check with check_times / require_monotonic in trajectory/time/time_checks.hpp; interpolation
