@@ -1,5 +1,5 @@
 // `georeg georef`: scanner frames x trajectory x calibration -> one georeferenced LAS 1.4 file
-// (pipeline/georeference.hpp). Every input is opened and checked before the first frame is
+// (pipeline/georeferencing/georeference.hpp). Every input is opened and checked before the first frame is
 // processed, so a bad trajectory, calibration or scan list fails with one `error:` line and no
 // output; the LAS file appears only when complete.
 
@@ -10,8 +10,8 @@
 #include "io/point_cloud_io.hpp"
 #include "io/text_parse.hpp"
 #include "io/file_buffer.hpp"
-#include "pipeline/georeference.hpp"
-#include "pipeline/scanner_calibration.hpp"
+#include "pipeline/georeferencing/georeference.hpp"
+#include "pipeline/georeferencing/scanner_calibration.hpp"
 #include "trajectory/poses/navigation_solution.hpp"
 #include "trajectory/poses/pose_trajectory_io.hpp"
 

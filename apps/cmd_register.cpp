@@ -6,7 +6,7 @@
 #include "io/matrix_text.hpp"
 #include "io/point_cloud_io.hpp"
 #include "io/target_csv.hpp"
-#include "pipeline/registration_report.hpp"
+#include "pipeline/scan_registration/registration_report.hpp"
 #include "registration/coarse/coarse_registration.hpp"
 #include "registration/fine/registration.hpp"
 #include "registration/targets/target_alignment.hpp"

@@ -5,8 +5,8 @@
 #include "io/gnss_fix_csv.hpp"
 #include "io/nmea.hpp"
 #include "io/sensor_csv.hpp"
-#include "pipeline/sensor_calibration.hpp"
-#include "pipeline/sensor_streams.hpp"
+#include "pipeline/navigation/sensor_calibration.hpp"
+#include "pipeline/navigation/sensor_streams.hpp"
 #include "trajectory/time/time_checks.hpp"
 
 #include <algorithm>

@@ -5,8 +5,8 @@
 
 #include "apps/commands.hpp"
 #include "core/constants.hpp"
-#include "pipeline/planar_run.hpp"
-#include "pipeline/trajectory_config.hpp"
+#include "pipeline/navigation/planar_run.hpp"
+#include "pipeline/navigation/trajectory_config.hpp"
 #include "trajectory/ins/ins_output.hpp"
 #include "trajectory/ins/ins_smoother.hpp"
 #include "trajectory/poses/pose_trajectory_io.hpp"

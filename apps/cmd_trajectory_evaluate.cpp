@@ -6,7 +6,7 @@
 #include "core/constants.hpp"
 #include "io/error.hpp"
 #include "io/text_parse.hpp"
-#include "pipeline/registration_report.hpp"
+#include "pipeline/scan_registration/registration_report.hpp"
 #include "trajectory/poses/evaluate.hpp"
 #include "trajectory/poses/pose_trajectory_io.hpp"
 

@@ -24,7 +24,7 @@
 #include "core/constants.hpp"
 #include "io/pcd.hpp"
 #include "io/point_cloud.hpp"
-#include "pipeline/georeference.hpp"
+#include "pipeline/georeferencing/georeference.hpp"
 #include "trajectory/poses/pose_trajectory.hpp"
 
 #ifndef GEOREG_BENCH_HAVE_PCL

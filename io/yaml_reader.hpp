@@ -1,7 +1,7 @@
 #pragma once
 // Key-checked access to a YAML configuration, the one edge where georeg reads YAML (DESIGN.md):
-// column maps (io/sensor_csv), trajectory configurations (pipeline/trajectory_config) and scanner
-// calibrations (pipeline/scanner_calibration). Every error is an io::InputError naming the file,
+// column maps (io/sensor_csv), trajectory configurations (pipeline/navigation/trajectory_config) and scanner
+// calibrations (pipeline/georeferencing/scanner_calibration). Every error is an io::InputError naming the file,
 // the line and the key path ("gnss.lever_arm_m"); unknown keys are errors, so a misspelt key
 // cannot silently fall back to a default. Include only from .cpp files (it exposes yaml-cpp).
 

@@ -1,17 +1,21 @@
-# The jobs users run, each one entry point that the CLI, the demo and the tests call: georeferencing,
-# trajectory runs, sensor calibration, registration with its report, the demo.
+# The jobs users run, each one entry point that the CLI, the demo and the tests call:
+#   georeferencing/     scanner frames x trajectory x calibration -> LAS; boresight calibration
+#   navigation/         trajectory runs from a configuration, sensor logs and their calibration
+#   scan_registration/  pairwise registration with its report, LiDAR odometry
+#   simulation/         every simulator (its own library, georeg::simulation)
+#   demo                the whole pipeline on the shipped data, with its report
 add_subdirectory(simulation)
 
 add_library(georeg_pipeline
-  boresight_calibration.cpp
   demo.cpp
-  georeference.cpp
-  planar_run.cpp
-  registration_report.cpp
-  scanner_calibration.cpp
-  sensor_calibration.cpp
-  sensor_streams.cpp
-  trajectory_config.cpp
+  georeferencing/boresight_calibration.cpp
+  georeferencing/georeference.cpp
+  georeferencing/scanner_calibration.cpp
+  navigation/planar_run.cpp
+  navigation/sensor_calibration.cpp
+  navigation/sensor_streams.cpp
+  navigation/trajectory_config.cpp
+  scan_registration/registration_report.cpp
 )
 add_library(georeg::pipeline ALIAS georeg_pipeline)
 target_include_directories(georeg_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
@@ -20,6 +24,6 @@ target_link_libraries(georeg_pipeline
          nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp)
 find_package(Ceres REQUIRED)
-target_link_libraries(georeg_pipeline PRIVATE Ceres::ceres)  # boresight_calibration.cpp only
+target_link_libraries(georeg_pipeline PRIVATE Ceres::ceres)  # georeferencing/boresight_calibration.cpp only
 # The demo runs the shipped example configuration (examples/comma2k19.yaml) from the source tree.
 target_compile_definitions(georeg_pipeline PRIVATE GEOREG_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -1,4 +1,4 @@
-// Boresight and lever-arm calibration (pipeline/boresight_calibration.hpp) on simulated passes
+// Boresight and lever-arm calibration (pipeline/georeferencing/boresight_calibration.hpp) on simulated passes
 // whose truth is exact: an HDL-32E on a car driving the street (pipeline/simulation/simulate_scene.hpp) twice,
 // east in the north lane and west in the south lane, with an exact trajectory; the calibration used
 // to georeference is off by 0.3 deg in each of roll, pitch and yaw and by 5 cm in the lever arm.
@@ -8,9 +8,9 @@
 // unobservable from level passes (and held, not fitted); a single pass and a purely planar scene
 // flagged degenerate.
 
-#include "pipeline/boresight_calibration.hpp"
+#include "pipeline/georeferencing/boresight_calibration.hpp"
 #include "core/constants.hpp"
-#include "pipeline/georeference.hpp"
+#include "pipeline/georeferencing/georeference.hpp"
 #include "pipeline/simulation/simulate_scanner.hpp"
 #include "pipeline/simulation/simulate_scene.hpp"
 

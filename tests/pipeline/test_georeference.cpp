@@ -1,4 +1,4 @@
-// Georeferencing (pipeline/georeference.hpp, scanner_calibration.hpp) on a simulated drive whose
+// Georeferencing (pipeline/georeferencing/georeference.hpp, scanner_calibration.hpp) on a simulated drive whose
 // truth is exact: 10 m/s along the street, an HDL-32E at 10 Hz, a trajectory sampled at 200 Hz
 // with heading / roll / pitch oscillations (so de-skew has rotation to undo as well). The simulator
 // casts every firing column from the pose interpolated (linear + SLERP, the test's own code) from
@@ -12,8 +12,8 @@
 #include "core/constants.hpp"
 #include "io/error.hpp"
 #include "io/las.hpp"
-#include "pipeline/georeference.hpp"
-#include "pipeline/scanner_calibration.hpp"
+#include "pipeline/georeferencing/georeference.hpp"
+#include "pipeline/georeferencing/scanner_calibration.hpp"
 #include "pipeline/simulation/simulate_scanner.hpp"
 #include "pipeline/simulation/simulate_scene.hpp"
 #include "trajectory/time/interpolation.hpp"

@@ -21,7 +21,7 @@
 // Points within one sweep share one pose error, so the ~21 sweeps are the independent samples:
 // the normalised RMS is reported and only bounded below (sigmas not inflated beyond use).
 
-#include "pipeline/georeference.hpp"
+#include "pipeline/georeferencing/georeference.hpp"
 #include "core/constants.hpp"
 #include "pipeline/simulation/simulate_scanner.hpp"
 #include "pipeline/simulation/simulate_scene.hpp"

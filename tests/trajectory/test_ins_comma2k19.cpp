@@ -3,7 +3,7 @@
 
 #include "io/sensor_csv.hpp"
 #include "core/constants.hpp"
-#include "pipeline/sensor_calibration.hpp"
+#include "pipeline/navigation/sensor_calibration.hpp"
 #include "support/data.hpp"
 #include "trajectory/ins/ins_filter.hpp"
 #include "trajectory/poses/evaluate.hpp"

@@ -8,7 +8,7 @@
 
 #include "trajectory/poses/pose_trajectory_io.hpp"
 #include "core/constants.hpp"
-#include "pipeline/sensor_calibration.hpp"
+#include "pipeline/navigation/sensor_calibration.hpp"
 #include "support/data.hpp"
 #include "core/distributions.hpp"
 #include "trajectory/geodesy/geodesy.hpp"

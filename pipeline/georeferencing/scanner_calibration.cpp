@@ -1,4 +1,4 @@
-#include "pipeline/scanner_calibration.hpp"
+#include "pipeline/georeferencing/scanner_calibration.hpp"
 
 #include "core/constants.hpp"
 #include "io/atomic_file.hpp"

@@ -7,7 +7,7 @@
 // height: rows carry roll = pitch = 0 (the model's level-vehicle assumption) and the fixes' own
 // height, interpolated, without a sigma.
 
-#include "pipeline/trajectory_config.hpp"
+#include "pipeline/navigation/trajectory_config.hpp"
 #include "trajectory/poses/navigation_solution.hpp"
 #include "trajectory/planar/planar_filter.hpp"
 

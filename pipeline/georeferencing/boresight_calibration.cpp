@@ -1,9 +1,9 @@
 // Boresight and lever-arm self-calibration from overlapping passes: see the header for the model
 // (Skaloud & Lichti 2006; Glennie 2012), the correspondence scheme and the observability rule.
 
-#include "pipeline/boresight_calibration.hpp"
+#include "pipeline/georeferencing/boresight_calibration.hpp"
 
-#include "pipeline/georeference.hpp"
+#include "pipeline/georeferencing/georeference.hpp"
 #include "registration/preprocess/covariance.hpp"
 #include "registration/search/kdtree.hpp"
 

@@ -1,9 +1,9 @@
-#include "pipeline/trajectory_config.hpp"
+#include "pipeline/navigation/trajectory_config.hpp"
 
 #include "io/error.hpp"
 #include "io/yaml_reader.hpp"
-#include "pipeline/sensor_calibration.hpp"
-#include "pipeline/sensor_streams.hpp"
+#include "pipeline/navigation/sensor_calibration.hpp"
+#include "pipeline/navigation/sensor_streams.hpp"
 
 #include <yaml-cpp/yaml.h>
 

@@ -1,4 +1,4 @@
-#include "pipeline/planar_run.hpp"
+#include "pipeline/navigation/planar_run.hpp"
 
 #include "core/constants.hpp"
 #include "trajectory/estimation/update_test_log.hpp"

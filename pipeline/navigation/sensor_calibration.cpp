@@ -1,4 +1,4 @@
-#include "pipeline/sensor_calibration.hpp"
+#include "pipeline/navigation/sensor_calibration.hpp"
 
 #include "core/constants.hpp"
 #include "io/atomic_file.hpp"

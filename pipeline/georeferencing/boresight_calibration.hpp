@@ -47,7 +47,7 @@
 // formal 5 mm, against 0.2 mm in the street): the sigma thresholds, not zero, separate the cases.
 
 #include "io/point_cloud.hpp"
-#include "pipeline/scanner_calibration.hpp"
+#include "pipeline/georeferencing/scanner_calibration.hpp"
 #include "trajectory/poses/pose_trajectory.hpp"
 
 #include <Eigen/Core>

@@ -1,4 +1,4 @@
-#include "pipeline/registration_report.hpp"
+#include "pipeline/scan_registration/registration_report.hpp"
 
 #include "io/atomic_file.hpp"
 

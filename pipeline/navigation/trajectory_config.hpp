@@ -6,7 +6,7 @@
 // Layout (every key is checked; an unknown key, a missing required key or a bad value is an
 // io::InputError naming the file and the key path, e.g. "gnss.lever_arm_m"):
 //   model: ins                         # ins (3-D filter) | planar-straight | planar-circle |
-//                                      # planar-kinematic (pipeline/planar_run.hpp)
+//                                      # planar-kinematic (pipeline/navigation/planar_run.hpp)
 //   data_root: ${GEOREG_DATA}          # base of relative stream paths (env vars expanded);
 //                                      # default: the YAML's own folder
 //   time_scale: device_boot            # relative | unix | gps_week_seconds | device_boot
@@ -37,7 +37,7 @@
 // `--set key.path=value` overrides any key before it is interpreted (the value is parsed as YAML,
 // so `--set gnss.sigma_m=[2,2,4]` works).
 
-#include "pipeline/sensor_calibration.hpp"
+#include "pipeline/navigation/sensor_calibration.hpp"
 #include "trajectory/geodesy/earth_model.hpp"
 #include "trajectory/ins/ins_filter.hpp"
 #include "trajectory/time/time_series.hpp"

@@ -1,4 +1,4 @@
-#include "pipeline/georeference.hpp"
+#include "pipeline/georeferencing/georeference.hpp"
 
 #include "core/constants.hpp"
 #include "io/error.hpp"

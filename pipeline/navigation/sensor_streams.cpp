@@ -1,4 +1,4 @@
-#include "pipeline/sensor_streams.hpp"
+#include "pipeline/navigation/sensor_streams.hpp"
 
 #include "core/constants.hpp"
 #include "core/enum_names.hpp"

@@ -3,7 +3,7 @@
 // (io/sensor_csv.hpp): a scalar stream by name, GNSS fixes from the scalars lat, lon, height
 // (and speed, course when mapped), and the IMU as body-frame samples.
 
-#include "pipeline/sensor_calibration.hpp"
+#include "pipeline/navigation/sensor_calibration.hpp"
 #include "trajectory/ins/strapdown.hpp"
 #include "trajectory/time/time_series.hpp"
 
