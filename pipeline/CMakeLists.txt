@@ -15,6 +15,7 @@ add_library(georeg_pipeline
   navigation/sensor_calibration.cpp
   navigation/sensor_streams.cpp
   navigation/trajectory_config.cpp
+  scan_registration/register_pair.cpp
   scan_registration/registration_report.cpp
 )
 add_library(georeg::pipeline ALIAS georeg_pipeline)
