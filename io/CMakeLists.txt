@@ -3,6 +3,7 @@ add_library(georeg_io
   point_cloud.cpp
   atomic_file.cpp
   point_cloud_io.cpp
+  scan_files.cpp
   matrix_text.cpp
   npy.cpp
   binary_field.cpp

@@ -10,11 +10,14 @@ add_library(georeg_pipeline
   demo.cpp
   georeferencing/boresight_calibration.cpp
   georeferencing/georeference.cpp
+  georeferencing/georeference_run.cpp
   georeferencing/scanner_calibration.cpp
   navigation/planar_run.cpp
   navigation/sensor_calibration.cpp
   navigation/sensor_streams.cpp
   navigation/trajectory_config.cpp
+  navigation/trajectory_run.cpp
+  scan_registration/lidar_odometry_run.cpp
   scan_registration/register_pair.cpp
   scan_registration/registration_report.cpp
 )

@@ -605,7 +605,7 @@ TEST_F(Cli, OdometryWritesSixPosesAndRejectsABadDirectory) {
   fs::remove(path("traj.tum"));
   const CliRun bad = run("odometry --scans " + path("no_such_dir") + " --out " + path("bad.tum"));
   EXPECT_EQ(bad.exit_code, 1);
-  expect_error(bad, {"no_such_dir", "not a directory"});
+  expect_error(bad, {"no_such_dir", "no such scan file or folder"});
 }
 
 TEST_F(Cli, TrajectoryPlanarModelsFromTheSameConfig) {
