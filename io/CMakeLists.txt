@@ -12,6 +12,7 @@ add_library(georeg_io
   file_buffer.cpp
   gins_gnss.cpp
   gnss_fix_csv.cpp
+  json_file.cpp
   kitti_bin.cpp
   las.cpp
   las_header.cpp
@@ -32,4 +33,4 @@ add_library(georeg_io
 add_library(georeg::io ALIAS georeg_io)
 target_include_directories(georeg_io PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(yaml-cpp REQUIRED)
-target_link_libraries(georeg_io PUBLIC georeg::core Eigen3::Eigen PRIVATE yaml-cpp)
+target_link_libraries(georeg_io PUBLIC georeg::core Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE yaml-cpp)

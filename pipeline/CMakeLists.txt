@@ -17,6 +17,9 @@ add_library(georeg_pipeline
   navigation/sensor_streams.cpp
   navigation/trajectory_config.cpp
   navigation/trajectory_run.cpp
+  navigation/sensor_logs.cpp
+  navigation/trajectory_evaluation.cpp
+  las_info.cpp
   scan_registration/lidar_odometry_run.cpp
   scan_registration/register_pair.cpp
   scan_registration/registration_report.cpp

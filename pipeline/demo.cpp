@@ -3,6 +3,7 @@
 #include "core/constants.hpp"
 #include "io/atomic_file.hpp"
 #include "io/error.hpp"
+#include "io/json_file.hpp"
 #include "io/matrix_text.hpp"
 #include "io/point_cloud_io.hpp"
 #include "pipeline/scan_registration/registration_report.hpp"
@@ -206,7 +207,7 @@ std::string run_demo(const DemoOptions& options, const std::function<void(const 
 
   fs::create_directories(options.out_dir);
   const std::string md_path = options.out_dir + "/report.md";
-  write_json_file(options.out_dir + "/report.json", report);
+  io::write_json_file(options.out_dir + "/report.json", report);
   io::AtomicFile file(md_path);
   file.stream() << md.str();
   file.commit();

@@ -35,3 +35,7 @@ option(GEOREG_FUZZ "Build the libFuzzer targets in tests/fuzz (needs Clang)" OFF
 if(GEOREG_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# The folder layers of docs/design.md hold for every include of the product code.
+add_test(NAME Layout.IncludesPointDownTheLayersOfDesignMd
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout.cmake)

@@ -6,6 +6,7 @@
 #include "trajectory/geodesy/geodesy.hpp"
 #include "trajectory/time/latency.hpp"
 #include "io/npy.hpp"
+#include "pipeline/navigation/sensor_streams.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -108,6 +109,34 @@ void write_calibration_yaml(const std::string& path, const SensorCalibration& c)
   key("gnss_position_latency_s", c.gnss_position_latency_s, c.gnss_position_latency_s_sigma);
   o << "odometer_baselines: " << c.odometer_baselines << "\n";
   file.commit();
+}
+
+void SensorCalibrationJob::validate() const {
+  if (format == "csv") {
+    if (gnss_map.empty() || imu_map.empty() || odo_map.empty()) {
+      throw std::invalid_argument("--format csv needs --gnss-map, --imu-map and --odo-map (see examples/)");
+    }
+  } else if (format != "comma2k19") {
+    throw std::invalid_argument("--format: unknown format '" + format + "' (expected comma2k19 or csv)");
+  }
+}
+
+SensorCalibration calibrate_sensors_from_files(const SensorCalibrationJob& job) {
+  job.validate();
+  GnssStream gnss;
+  tj::ScalarSeries gyro, odo;
+  if (job.format == "comma2k19") {
+    gnss = read_comma2k19_gnss(job.gnss);
+    gyro = read_comma2k19_scalar(job.imu, job.gyro_column, "gyro_z");
+    odo = read_comma2k19_scalar(job.odo, job.odo_column, "odometer_speed");
+  } else {
+    gnss = read_gnss_stream(job.gnss, job.gnss_map, true);
+    gyro = read_scalar_stream(job.imu, job.imu_map, job.gyro_stream);
+    odo = read_scalar_stream(job.odo, job.odo_map, job.odo_stream);
+  }
+  const SensorCalibration c = calibrate_sensors(gnss, gyro, odo);
+  if (!job.out.empty()) write_calibration_yaml(job.out, c);
+  return c;
 }
 
 }  // namespace georeg::pipeline

@@ -12,6 +12,7 @@
 
 #include "trajectory/time/time_series.hpp"
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -42,5 +43,26 @@ trajectory::ScalarSeries read_comma2k19_scalar(const std::string& dir, std::size
 
 /// calib.yaml: each value with a `_sigma` twin key, units in the key names.
 void write_calibration_yaml(const std::string& path, const SensorCalibration& c);
+
+/// `georeg sensors calibrate` as one call: where the three streams are and how to read them.
+struct SensorCalibrationJob {
+  std::string gnss, imu, odo;  ///< comma2k19: stream folders; csv: CSV files
+  std::string out;             ///< calib.yaml to write; empty: none
+  std::string format = "comma2k19";  ///< "comma2k19" (stream folders) or "csv" (files + column maps)
+  std::string gnss_map, imu_map, odo_map;  ///< csv: column maps (examples/comma2k19_*.yaml)
+  std::string gyro_stream = "gyro_z", odo_stream = "odo_speed";  ///< csv: stream names in the maps
+  /// comma2k19: value columns of the yaw rate [rad/s, positive clockwise from above] and the speed
+  /// [m/s]. The device frame is forward-right-down, so the yaw rate is the down axis.
+  std::size_t gyro_column = 2;
+  std::size_t odo_column = 0;
+
+  /// Throws std::invalid_argument for an unknown format ("--format: ...") or, for csv, a missing map.
+  void validate() const;
+};
+
+/// Reads the job's streams (GNSS with speed and course), calibrates them (calibrate_sensors) and
+/// writes `out` when set. Throws std::invalid_argument (bad job, too little data) or io::InputError
+/// naming an unreadable file, before anything is written.
+SensorCalibration calibrate_sensors_from_files(const SensorCalibrationJob& job);
 
 }  // namespace georeg::pipeline

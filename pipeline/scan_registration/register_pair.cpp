@@ -4,6 +4,7 @@
 #include "core/enum_names.hpp"
 #include "core/options.hpp"
 #include "io/error.hpp"
+#include "io/json_file.hpp"
 #include "io/matrix_text.hpp"
 #include "io/point_cloud_io.hpp"
 #include "io/target_csv.hpp"
@@ -118,7 +119,7 @@ void commit_outputs(const RegisterPairJob& job, const io::PointCloud& source, co
     io::write_point_cloud(job.aligned, *aligned);
   }
   try {
-    write_json_file(job.out, out.json);
+    io::write_json_file(job.out, out.json);
   } catch (...) {
     if (!job.aligned.empty()) std::remove(job.aligned.c_str());
     throw;
@@ -157,7 +158,7 @@ RegisterPairOutcome register_pair(const RegisterPairJob& job) {
   nlohmann::json coarse_j;
   if (!run_stages(job, source, target, init, targets, targets_j, out, coarse_j)) {
     out.coarse_failed = true;
-    write_json_file(job.out, out.json);
+    io::write_json_file(job.out, out.json);
     return out;
   }
   out.json = registration_json(out.fine, job.fine);

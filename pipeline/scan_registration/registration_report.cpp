@@ -1,7 +1,5 @@
 #include "pipeline/scan_registration/registration_report.hpp"
 
-#include "io/atomic_file.hpp"
-
 namespace georeg::pipeline {
 
 namespace {
@@ -141,12 +139,6 @@ nlohmann::json targets_coarse_json(const registration::TargetAlignmentResult& r,
   j["options"] = {{"estimate_scale", o.estimate_scale}, {"alpha_w", o.alpha_w}, {"alpha_global", o.alpha_global},
                   {"min_targets", o.min_targets}, {"max_excluded", o.max_excluded}};
   return j;
-}
-
-void write_json_file(const std::string& path, const nlohmann::json& j) {
-  io::AtomicFile file(path);
-  file.stream() << j.dump(2) << '\n';
-  file.commit();
 }
 
 }  // namespace georeg::pipeline

@@ -38,7 +38,4 @@ nlohmann::json targets_coarse_json(const registration::TargetAlignmentResult& re
                                    const registration::TargetAlignmentOptions& options, const std::string& matching,
                                    const registration::TargetMatchingResult* matching_result, double time_ms);
 
-/// Writes `j` pretty-printed through a temporary file (nothing is left behind on failure).
-void write_json_file(const std::string& path, const nlohmann::json& j);
-
 }  // namespace georeg::pipeline
