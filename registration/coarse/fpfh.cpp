@@ -141,6 +141,130 @@ void pair_feature_bins(float n0x, float n0y, float n0z, std::size_t m, Neighbour
   }
 }
 
+/// Every point's neighbours within the radius (self included): k slots per point, `count` used.
+struct NeighbourLists {
+  NeighbourLists(std::size_t n, std::size_t k) : k(k), index(n * k), dist(n * k), count(n, 0) {}
+  std::size_t k;
+  std::vector<std::uint32_t> index;
+  std::vector<float> dist;  // distances [m]
+  std::vector<std::uint32_t> count;
+};
+
+/// Point i's neighbours that have a normal, relative to it, into `batch` (returns how many);
+/// `undefined` counts those without a normal.
+std::size_t batch_neighbours(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& normals,
+                             std::size_t i, const std::uint32_t* idx, std::size_t found, NeighbourBatch& batch,
+                             int& undefined) {
+  std::size_t m = 0;
+  for (std::size_t j = 0; j < found; ++j) {
+    const std::uint32_t q = idx[j];
+    if (q == i) continue;
+    if (normals[q].squaredNorm() == 0.0) {
+      ++undefined;
+      continue;
+    }
+    const Eigen::Vector3d d = points[q] - points[i];
+    batch.dx[m] = static_cast<float>(d.x()), batch.dy[m] = static_cast<float>(d.y());
+    batch.dz[m] = static_cast<float>(d.z());
+    batch.nx[m] = static_cast<float>(normals[q].x()), batch.ny[m] = static_cast<float>(normals[q].y());
+    batch.nz[m] = static_cast<float>(normals[q].z());
+    ++m;
+  }
+  return m;
+}
+
+/// Adds the binned features of the first m pairs of `batch` to `h`, counting defined and
+/// undefined pairs.
+void count_bins(const NeighbourBatch& batch, std::size_t m, std::array<std::int32_t, kFpfhDim>& h, int& pairs,
+                int& undefined) {
+  for (std::size_t j = 0; j < m; ++j) {
+    if (batch.theta[j] < 0) {
+      ++undefined;
+      continue;
+    }
+    ++h[batch.theta[j]];
+    ++h[kFpfhBins + batch.alpha[j]];
+    ++h[2 * kFpfhBins + batch.phi[j]];
+    ++pairs;
+  }
+}
+
+/// SPFH (Rusu 2009 sec. IV step 1) of point i: the point against each of its `found` neighbours
+/// with a normal, scaled to 100 per block by the convention's count.
+void point_spfh(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& normals, std::size_t i,
+                const std::uint32_t* idx, std::size_t found, FpfhConvention convention, NeighbourBatch& batch,
+                FpfhDescriptor& out) {
+  std::array<std::int32_t, kFpfhDim> h{};
+  int pairs = 0, undefined = 0;
+  if (normals[i].squaredNorm() > 0.0) {
+    const std::size_t m = batch_neighbours(points, normals, i, idx, found, batch, undefined);
+    pair_feature_bins(static_cast<float>(normals[i].x()), static_cast<float>(normals[i].y()),
+                      static_cast<float>(normals[i].z()), m, batch);
+    count_bins(batch, m, h, pairs, undefined);
+  }
+  int count = pairs;  // Paper: per defined pair
+  if (convention != FpfhConvention::Paper && pairs > 0) {
+    count = pairs + undefined;  // the libraries: per neighbour
+    if (convention == FpfhConvention::Open3D)
+      for (int blk = 0; blk < 3; ++blk) h[blk * kFpfhBins + kFpfhBins / 2] += undefined;  // zero features
+  }
+  const float scale = count > 0 ? 100.0f / count : 0.0f;
+  for (int b = 0; b < kFpfhDim; ++b) out[b] = static_cast<float>(h[b]) * scale;
+}
+
+/// First pass, in parallel: every point's neighbour list (into `nbr`) and its SPFH.
+std::vector<FpfhDescriptor> spfh_pass(const KdTree& tree, const std::vector<Eigen::Vector3d>& normals,
+                                      const FpfhOptions& options, NeighbourLists& nbr) {
+  const std::vector<Eigen::Vector3d>& points = tree.points();
+  const std::size_t n = points.size();
+  const std::size_t k = nbr.k;
+  const double r2 = options.radius * options.radius;
+  const long ln = static_cast<long>(n);
+  std::vector<FpfhDescriptor> spfh(n);
+#pragma omp parallel num_threads(options.threads)
+  {
+    std::vector<double> d2(k);
+    NeighbourBatch batch(k);
+#pragma omp for schedule(static)
+    for (long il = 0; il < ln; ++il) {
+      const std::size_t i = static_cast<std::size_t>(il);
+      std::uint32_t* idx = nbr.index.data() + i * k;
+      const std::size_t found = tree.knn_unordered(points[i], k, idx, d2.data(), r2);
+      nbr.count[i] = static_cast<std::uint32_t>(found);
+      for (std::size_t j = 0; j < found; ++j) nbr.dist[i * k + j] = static_cast<float>(std::sqrt(d2[j]));
+      point_spfh(points, normals, i, idx, found, options.convention, batch, spfh[i]);
+    }
+  }
+  return spfh;
+}
+
+/// FPFH of point i: its own SPFH (not for PCL) plus the distance-weighted mean of the neighbours'
+/// SPFH, each block of the weighted part renormalised to 100.
+void point_fpfh(const std::vector<FpfhDescriptor>& spfh, std::size_t i, const NeighbourLists& nbr,
+                const FpfhOptions& options, FpfhDescriptor& out) {
+  const bool own = options.convention != FpfhConvention::Pcl;
+  out.fill(0.0f);
+  if (is_empty_descriptor(spfh[i])) return;
+  std::array<double, kFpfhDim> acc{};
+  const std::uint32_t* idx = nbr.index.data() + i * nbr.k;
+  const float* dist = nbr.dist.data() + i * nbr.k;
+  for (std::uint32_t j = 0; j < nbr.count[i]; ++j) {
+    if (idx[j] == i || dist[j] <= 0.0f) continue;
+    const double w = options.convention == FpfhConvention::Paper ? 1.0 / dist[j] : 1.0 / (double(dist[j]) * dist[j]);
+    const FpfhDescriptor& s = spfh[idx[j]];
+    for (int b = 0; b < kFpfhDim; ++b) acc[b] += w * s[b];
+  }
+  for (int blk = 0; blk < 3; ++blk) {
+    double sum = 0.0;
+    for (int b = 0; b < kFpfhBins; ++b) sum += acc[blk * kFpfhBins + b];
+    const double scale = sum > 0.0 ? 100.0 / sum : 0.0;
+    for (int b = 0; b < kFpfhBins; ++b) {
+      const int m = blk * kFpfhBins + b;
+      out[m] = static_cast<float>((own ? spfh[i][m] : 0.0) + acc[m] * scale);
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<FpfhDescriptor> compute_fpfh(const KdTree& tree, const std::vector<Eigen::Vector3d>& normals,
@@ -153,97 +277,19 @@ std::vector<FpfhDescriptor> compute_fpfh(const KdTree& tree, const std::vector<E
   }
   const std::size_t n = points.size();
   const std::size_t k = static_cast<std::size_t>(options.max_neighbors);
-  const double r2 = options.radius * options.radius;
   const long ln = static_cast<long>(n);
 
   // Neighbour lists of every point (self included), found once and used by both passes.
-  std::vector<std::uint32_t> nbr(n * k);
-  std::vector<float> nbr_dist(n * k);  // distances [m]
-  std::vector<std::uint32_t> nbr_count(n, 0);
-  std::vector<FpfhDescriptor> spfh(n);
-#pragma omp parallel num_threads(options.threads)
-  {
-    std::vector<double> d2(k);
-    NeighbourBatch batch(k);
-#pragma omp for schedule(static)
-    for (long il = 0; il < ln; ++il) {
-      const std::size_t i = static_cast<std::size_t>(il);
-      std::uint32_t* idx = nbr.data() + i * k;
-      const std::size_t found = tree.knn_unordered(points[i], k, idx, d2.data(), r2);
-      nbr_count[i] = static_cast<std::uint32_t>(found);
-      for (std::size_t j = 0; j < found; ++j) nbr_dist[i * k + j] = static_cast<float>(std::sqrt(d2[j]));
-
-      // SPFH (Rusu 2009 sec. IV step 1): the point against each of its neighbours with a normal.
-      std::array<std::int32_t, kFpfhDim> h{};
-      int pairs = 0, undefined = 0;
-      if (normals[i].squaredNorm() > 0.0) {
-        std::size_t m = 0;
-        for (std::size_t j = 0; j < found; ++j) {
-          const std::uint32_t q = idx[j];
-          if (q == i) continue;
-          if (normals[q].squaredNorm() == 0.0) {
-            ++undefined;
-            continue;
-          }
-          const Eigen::Vector3d d = points[q] - points[i];
-          batch.dx[m] = static_cast<float>(d.x()), batch.dy[m] = static_cast<float>(d.y());
-          batch.dz[m] = static_cast<float>(d.z());
-          batch.nx[m] = static_cast<float>(normals[q].x()), batch.ny[m] = static_cast<float>(normals[q].y());
-          batch.nz[m] = static_cast<float>(normals[q].z());
-          ++m;
-        }
-        pair_feature_bins(static_cast<float>(normals[i].x()), static_cast<float>(normals[i].y()),
-                          static_cast<float>(normals[i].z()), m, batch);
-        for (std::size_t j = 0; j < m; ++j) {
-          if (batch.theta[j] < 0) {
-            ++undefined;
-            continue;
-          }
-          ++h[batch.theta[j]];
-          ++h[kFpfhBins + batch.alpha[j]];
-          ++h[2 * kFpfhBins + batch.phi[j]];
-          ++pairs;
-        }
-      }
-      int count = pairs;  // Paper: per defined pair
-      if (options.convention != FpfhConvention::Paper && pairs > 0) {
-        count = pairs + undefined;  // the libraries: per neighbour
-        if (options.convention == FpfhConvention::Open3D)
-          for (int blk = 0; blk < 3; ++blk) h[blk * kFpfhBins + kFpfhBins / 2] += undefined;  // zero features
-      }
-      const float scale = count > 0 ? 100.0f / count : 0.0f;
-      for (int b = 0; b < kFpfhDim; ++b) spfh[i][b] = static_cast<float>(h[b]) * scale;
-    }
-  }
+  NeighbourLists nbr(n, k);
+  const std::vector<FpfhDescriptor> spfh = spfh_pass(tree, normals, options, nbr);
 
   // FPFH (eq. 3): own SPFH plus the distance-weighted mean of the neighbours' SPFH, each block of
   // the weighted part renormalised to 100 so the two terms have the same scale.
   std::vector<FpfhDescriptor> fpfh(n);
-  const bool own = options.convention != FpfhConvention::Pcl;
 #pragma omp parallel for schedule(static) num_threads(options.threads)
   for (long il = 0; il < ln; ++il) {
     const std::size_t i = static_cast<std::size_t>(il);
-    FpfhDescriptor& out = fpfh[i];
-    out.fill(0.0f);
-    if (is_empty_descriptor(spfh[i])) continue;
-    std::array<double, kFpfhDim> acc{};
-    const std::uint32_t* idx = nbr.data() + i * k;
-    const float* dist = nbr_dist.data() + i * k;
-    for (std::uint32_t j = 0; j < nbr_count[i]; ++j) {
-      if (idx[j] == i || dist[j] <= 0.0f) continue;
-      const double w = options.convention == FpfhConvention::Paper ? 1.0 / dist[j] : 1.0 / (double(dist[j]) * dist[j]);
-      const FpfhDescriptor& s = spfh[idx[j]];
-      for (int b = 0; b < kFpfhDim; ++b) acc[b] += w * s[b];
-    }
-    for (int blk = 0; blk < 3; ++blk) {
-      double sum = 0.0;
-      for (int b = 0; b < kFpfhBins; ++b) sum += acc[blk * kFpfhBins + b];
-      const double scale = sum > 0.0 ? 100.0 / sum : 0.0;
-      for (int b = 0; b < kFpfhBins; ++b) {
-        const int m = blk * kFpfhBins + b;
-        out[m] = static_cast<float>((own ? spfh[i][m] : 0.0) + acc[m] * scale);
-      }
-    }
+    point_fpfh(spfh, i, nbr, options, fpfh[i]);
   }
   return fpfh;
 }

@@ -19,6 +19,54 @@
 
 namespace georeg::registration {
 
+namespace detail {
+
+/// Poses of the recent iterations at the final gate, with the cost at each.
+using RecentPoses = std::vector<std::pair<Eigen::Isometry3d, double>>;
+
+/// Solves the (damped) normal equations of `current` for `delta`, raising lambda until the step
+/// lowers the cost of the same correspondences (at most 12 trials; undamped, the first finite step
+/// is taken). False when no step is accepted.
+template <typename CostAt>
+inline bool damped_step(const LinearSystem& current, const Eigen::Isometry3d& T, bool damped, const CostAt& cost_at,
+                        double& lambda, Vector6d& delta) {
+  for (int trial = 0; trial < 12; ++trial) {
+    Matrix6d A = current.H;
+    A.diagonal() += (damped ? lambda : 1e-12) * current.H.diagonal().cwiseMax(1e-12);
+    delta = -A.ldlt().solve(current.b);
+    if (!delta.allFinite()) break;
+    if (!damped || cost_at(T * se3_exp(delta)) <= current.cost) {
+      lambda = std::max(lambda * 0.1, 1e-12);
+      return true;
+    }
+    lambda *= 10.0;
+  }
+  return false;
+}
+
+/// Index of the first recent pose equal to T within rotation_eps and translation_eps (the start
+/// of a cycle), or recent.size() when T is new.
+inline std::size_t recurrence(const RecentPoses& recent, const Eigen::Isometry3d& T, const RegistrationOptions& opt) {
+  for (std::size_t m = 0; m < recent.size(); ++m) {
+    const Eigen::Isometry3d d = recent[m].first.inverse() * T;
+    if (Eigen::AngleAxisd(d.linear()).angle() < opt.rotation_eps && d.translation().norm() < opt.translation_eps) {
+      return m;
+    }
+  }
+  return recent.size();
+}
+
+/// Index of the lowest-cost recent pose from `start` on (the first of equal costs).
+inline std::size_t lowest_cost(const RecentPoses& recent, std::size_t start) {
+  std::size_t best = start;
+  for (std::size_t m = start; m < recent.size(); ++m) {
+    if (recent[m].second < recent[best].second) best = m;
+  }
+  return best;
+}
+
+}  // namespace detail
+
 /// Gauss-Newton / Levenberg-Marquardt over one factor type. Each iteration linearises with fresh
 /// correspondences at the current gate; a damped step is accepted if it lowers the cost of those
 /// same correspondences (the objective the step was computed for), so acceptance stays meaningful
@@ -50,7 +98,7 @@ inline Eigen::Isometry3d optimise(const Factor& factor, const std::vector<Eigen:
   // poses at the final gate are kept; when the new pose equals one of them to the eps, the cycle's
   // lowest-cost pose ends the level.
   constexpr std::size_t kCycleMemory = 8;
-  std::vector<std::pair<Eigen::Isometry3d, double>> recent;
+  detail::RecentPoses recent;
   double lambda = 1e-6;
   result.termination = Termination::MaxIterations;
   int it = 0;
@@ -62,20 +110,7 @@ inline Eigen::Isometry3d optimise(const Factor& factor, const std::vector<Eigen:
     if (on_iteration) on_iteration(it, gate, current.cost, current.inliers);
 
     Vector6d delta = Vector6d::Zero();
-    bool accepted = false;
-    for (int trial = 0; trial < 12; ++trial) {
-      Matrix6d A = current.H;
-      A.diagonal() += (damped ? lambda : 1e-12) * current.H.diagonal().cwiseMax(1e-12);
-      delta = -A.ldlt().solve(current.b);
-      if (!delta.allFinite()) break;
-      if (!damped || cost_at(T * se3_exp(delta)) <= current.cost) {
-        accepted = true;
-        lambda = std::max(lambda * 0.1, 1e-12);
-        break;
-      }
-      lambda *= 10.0;
-    }
-    if (!accepted) {
+    if (!detail::damped_step(current, T, damped, cost_at, lambda, delta)) {
       // No damped step lowers the cost of the current correspondences: T is stationary for them.
       result.termination = gate <= final_gate ? Termination::Converged : Termination::MaxIterations;
       if (gate <= final_gate) {
@@ -94,19 +129,9 @@ inline Eigen::Isometry3d optimise(const Factor& factor, const std::vector<Eigen:
       break;
     }
     if (gate <= final_gate && current.inliers >= 6) {
-      std::size_t cycle_start = recent.size();
-      for (std::size_t m = 0; m < recent.size(); ++m) {
-        const Eigen::Isometry3d d = recent[m].first.inverse() * T;
-        if (Eigen::AngleAxisd(d.linear()).angle() < opt.rotation_eps && d.translation().norm() < opt.translation_eps) {
-          cycle_start = m;
-          break;
-        }
-      }
+      const std::size_t cycle_start = detail::recurrence(recent, T, opt);
       if (cycle_start < recent.size()) {
-        std::size_t best = cycle_start;
-        for (std::size_t m = cycle_start; m < recent.size(); ++m) {
-          if (recent[m].second < recent[best].second) best = m;
-        }
+        const std::size_t best = detail::lowest_cost(recent, cycle_start);
         if (recent[best].second < current.cost) {
           T = recent[best].first;
           current = linearize(T, gate);

@@ -197,22 +197,14 @@ Eigen::Isometry3d optimise_level(const LevelData& d, const RegistrationOptions& 
   return optimise_with(*d.target_tree, d, level_opt, T0, result, final_system, on_iteration);
 }
 
-}  // namespace
 
-RegistrationResult register_clouds(const io::PointCloud& source_cloud, const io::PointCloud& target_cloud,
-                                   const Eigen::Isometry3d& init_T_target_source,
-                                   const RegistrationOptions& opt, const IterationCallback& on_iteration) {
-  validate_as("RegistrationOptions", opt);
-  RegistrationResult result;
-  result.T_target_source = init_T_target_source;
-  StageTimer timer(result);
+using Pyramid = std::vector<std::vector<Eigen::Vector3d>>;
 
-  const Eigen::Vector3d origin = local_origin(target_cloud);
-  result.origin = origin;
-  Eigen::Isometry3d shift = Eigen::Isometry3d::Identity();
-  shift.translation() = origin;
-  const int levels = opt.voxel_size > 0.0 ? opt.pyramid_levels : 1;
-  std::vector<std::vector<Eigen::Vector3d>> source_pyramid, target_pyramid;
+/// Voxel pyramids of both clouds in the local frame, or one level of their finite points when
+/// voxel_size is 0.
+void build_pyramids(const io::PointCloud& source_cloud, const io::PointCloud& target_cloud,
+                    const RegistrationOptions& opt, int levels, const Eigen::Vector3d& origin, Pyramid& source_pyramid,
+                    Pyramid& target_pyramid) {
   if (opt.voxel_size > 0.0) {
     source_pyramid = voxel_pyramid(source_cloud.points, opt.voxel_size, levels, origin);
     target_pyramid = voxel_pyramid(target_cloud.points, opt.voxel_size, levels, origin);
@@ -220,44 +212,30 @@ RegistrationResult register_clouds(const io::PointCloud& source_cloud, const io:
     source_pyramid = {local_points(source_cloud, origin)};
     target_pyramid = {local_points(target_cloud, origin)};
   }
-  timer.lap("downsample");
+}
 
-  // Coarse-to-fine pyramid: level l uses 2^l times the voxel, gate and NDT cell; the finest level
-  // (l = 0) is the one the options describe and the one the result reports on.
-  Eigen::Isometry3d T_local = shift.inverse() * init_T_target_source * shift;
-  LevelData level;
-  LinearSystem final_system;
-  int total_iterations = 0;
-  for (int l = levels - 1; l >= 0; --l) {
-    const double scale = std::ldexp(1.0, l);
-    // Every level keeps the full neighbourhood: halving k on the coarse levels saves 20 % of GICP's
-    // time on the HDL-32E pair but sends 2 of 5 3DMatch starts into a wrong basin.
-    const LevelParams lp{opt.voxel_size * scale, opt.max_correspondence_distance * scale, opt.ndt_resolution * scale,
-                         opt.num_neighbors};
-    level = LevelData{};
-    prepare_level(level, opt, lp, std::move(source_pyramid[l]), std::move(target_pyramid[l]), target_cloud, origin, timer);
+/// Level l uses 2^l times the voxel, gate and NDT cell of the options.
+LevelParams level_params(const RegistrationOptions& opt, int l) {
+  const double scale = std::ldexp(1.0, l);
+  // Every level keeps the full neighbourhood: halving k on the coarse levels saves 20 % of GICP's
+  // time on the HDL-32E pair but sends 2 of 5 3DMatch starts into a wrong basin.
+  return LevelParams{opt.voxel_size * scale, opt.max_correspondence_distance * scale, opt.ndt_resolution * scale,
+                     opt.num_neighbors};
+}
 
-    constexpr std::size_t kMinPoints = 10;
-    if (level.source.size() < kMinPoints || level.target.size() < kMinPoints) {
-      if (l > 0) continue;  // a coarse level may empty a small cloud; the finer ones decide
-      result.termination = Termination::InsufficientPoints;
-      result.message = "need at least 10 finite points after downsampling (source " +
-                       std::to_string(level.source.size()) + ", target " + std::to_string(level.target.size()) + ")";
-      return result;
-    }
-    RegistrationOptions level_opt = opt;
-    level_opt.max_correspondence_distance = lp.gate;
-    level_opt.ndt_resolution = lp.ndt_resolution;
-    // Below the coarsest level the pose is already within the level's gate: no gate schedule.
-    if (l < levels - 1) level_opt.initial_gate_factor = 1.0;
-    T_local = optimise_level(level, level_opt, T_local, result, final_system, on_iteration);
-    total_iterations += result.iterations;
-    timer.lap("optimize");
-    if (result.termination == Termination::TooFewCorrespondences) break;
-  }
-  result.iterations = total_iterations;
+/// The options level l of `levels` optimises with: its gate and NDT cell.
+RegistrationOptions level_options(const RegistrationOptions& opt, const LevelParams& lp, int l, int levels) {
+  RegistrationOptions level_opt = opt;
+  level_opt.max_correspondence_distance = lp.gate;
+  level_opt.ndt_resolution = lp.ndt_resolution;
+  // Below the coarsest level the pose is already within the level's gate: no gate schedule.
+  if (l < levels - 1) level_opt.initial_gate_factor = 1.0;
+  return level_opt;
+}
 
-  // Quality, measured alike for every method at the finest level.
+/// Quality, measured alike for every method at the finest level (NDT builds its target tree here).
+QualityFigures record_quality(LevelData& level, const Eigen::Isometry3d& T_local, const RegistrationOptions& opt,
+                              RegistrationResult& result) {
   if (!level.target_tree) level.target_tree = std::make_unique<KdTree>(level.target);
   const QualityFigures q = evaluate_alignment(level.source, *level.target_tree, T_local, opt.max_correspondence_distance,
                                               level.target_covs, opt.num_neighbors, opt.threads);
@@ -266,7 +244,13 @@ RegistrationResult register_clouds(const io::PointCloud& source_cloud, const io:
   result.inlier_rmse = q.inlier_rmse;
   result.degeneracy_ratio = q.degeneracy_ratio;
   result.degenerate = q.degeneracy_ratio < opt.degeneracy_threshold;
+  return q;
+}
 
+/// Information matrix, unit weight sigma0 and, unless degenerate, the covariance sigma0^2 H^-1 of
+/// the finest level's final linear system.
+void record_precision(const LinearSystem& final_system, const QualityFigures& q, const RegistrationOptions& opt,
+                      RegistrationResult& result) {
   const int residual_dim = opt.method == Method::PointToPlane ? 1 : 3;
   result.information = final_system.H;
   const double redundancy = static_cast<double>(final_system.inliers) * residual_dim - 6.0;
@@ -281,8 +265,11 @@ RegistrationResult register_clouds(const io::PointCloud& source_cloud, const io:
       result.covariance = result.sigma0 * result.sigma0 * ldlt.solve(Matrix6d::Identity());
     }
   }
-  result.T_target_source = shift * T_local * shift.inverse();
+}
 
+/// The final termination (a convergence on degenerate geometry counts as degenerate), the
+/// converged flag and the message explaining the termination.
+void record_termination(RegistrationResult& result) {
   if (result.termination == Termination::Converged && result.degenerate) {
     result.termination = Termination::Degenerate;
   }
@@ -304,6 +291,58 @@ RegistrationResult register_clouds(const io::PointCloud& source_cloud, const io:
     case Termination::InsufficientPoints:
       break;
   }
+}
+
+}  // namespace
+
+RegistrationResult register_clouds(const io::PointCloud& source_cloud, const io::PointCloud& target_cloud,
+                                   const Eigen::Isometry3d& init_T_target_source,
+                                   const RegistrationOptions& opt, const IterationCallback& on_iteration) {
+  validate_as("RegistrationOptions", opt);
+  RegistrationResult result;
+  result.T_target_source = init_T_target_source;
+  StageTimer timer(result);
+
+  const Eigen::Vector3d origin = local_origin(target_cloud);
+  result.origin = origin;
+  Eigen::Isometry3d shift = Eigen::Isometry3d::Identity();
+  shift.translation() = origin;
+  const int levels = opt.voxel_size > 0.0 ? opt.pyramid_levels : 1;
+  Pyramid source_pyramid, target_pyramid;
+  build_pyramids(source_cloud, target_cloud, opt, levels, origin, source_pyramid, target_pyramid);
+  timer.lap("downsample");
+
+  // Coarse-to-fine pyramid: level l uses 2^l times the voxel, gate and NDT cell; the finest level
+  // (l = 0) is the one the options describe and the one the result reports on.
+  Eigen::Isometry3d T_local = shift.inverse() * init_T_target_source * shift;
+  LevelData level;
+  LinearSystem final_system;
+  int total_iterations = 0;
+  for (int l = levels - 1; l >= 0; --l) {
+    const LevelParams lp = level_params(opt, l);
+    level = LevelData{};
+    prepare_level(level, opt, lp, std::move(source_pyramid[l]), std::move(target_pyramid[l]), target_cloud, origin, timer);
+
+    constexpr std::size_t kMinPoints = 10;
+    if (level.source.size() < kMinPoints || level.target.size() < kMinPoints) {
+      if (l > 0) continue;  // a coarse level may empty a small cloud; the finer ones decide
+      result.termination = Termination::InsufficientPoints;
+      result.message = "need at least 10 finite points after downsampling (source " +
+                       std::to_string(level.source.size()) + ", target " + std::to_string(level.target.size()) + ")";
+      return result;
+    }
+    const RegistrationOptions level_opt = level_options(opt, lp, l, levels);
+    T_local = optimise_level(level, level_opt, T_local, result, final_system, on_iteration);
+    total_iterations += result.iterations;
+    timer.lap("optimize");
+    if (result.termination == Termination::TooFewCorrespondences) break;
+  }
+  result.iterations = total_iterations;
+
+  const QualityFigures q = record_quality(level, T_local, opt, result);
+  record_precision(final_system, q, opt, result);
+  result.T_target_source = shift * T_local * shift.inverse();
+  record_termination(result);
   timer.lap("evaluate");
   return result;
 }

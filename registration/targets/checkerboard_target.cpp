@@ -86,24 +86,28 @@ bool ring_test(const cv::Mat& image, double qx, double qy, double radius, double
   return true;
 }
 
-/// One board measurement from the points near a rough position (coordinates relative to the rough
-/// position, so the image geometry stays exact at UTM scale).
-CheckerboardDetection measure(const io::PointCloud& cloud, const Eigen::Vector3d& approx,
-                              const CheckerboardDetectionOptions& o, std::uint64_t stream) {
-  CheckerboardDetection det;
-  const double rho = search_radius(o);
-  std::vector<std::size_t> near;
-  std::vector<Eigen::Vector3d> rel(cloud.size());
+/// A plane through the board points, in coordinates relative to the rough position.
+struct Plane {
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  double rms = 0.0;  // of the orthogonal residuals [m]
+};
+
+/// The points within `rho` of `approx`: their indices in `near`, their offsets from it in `rel`
+/// (indexed like the cloud, set for the points found only).
+void gather_near(const io::PointCloud& cloud, const Eigen::Vector3d& approx, double rho, std::vector<std::size_t>& near,
+                 std::vector<Eigen::Vector3d>& rel) {
+  rel.resize(cloud.size());
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const Eigen::Vector3d d = cloud.points[i] - approx;
     if (d.squaredNorm() <= rho * rho) near.push_back(i), rel[i] = d;
   }
-  if (near.size() < o.min_points) {
-    det.termination = "too_few_points";
-    return det;
-  }
+}
 
-  // 1. RANSAC plane, scored on at most 2000 of the points (evenly strided), then TLS refinement.
+/// RANSAC over planes through three near points, each scored on at most 2000 of them (evenly
+/// strided); the engine is seeded by the options' seed and `stream`, so seeds are independent.
+Plane ransac_plane(const std::vector<Eigen::Vector3d>& rel, const std::vector<std::size_t>& near,
+                   const CheckerboardDetectionOptions& o, std::uint64_t stream) {
   std::seed_seq seq{static_cast<std::uint32_t>(o.seed), static_cast<std::uint32_t>(o.seed >> 32),
                     static_cast<std::uint32_t>(stream), static_cast<std::uint32_t>(stream >> 32)};
   std::mt19937_64 rng(seq);
@@ -120,19 +124,265 @@ CheckerboardDetection measure(const io::PointCloud& cloud, const Eigen::Vector3d
     for (std::size_t k = 0; k < near.size(); k += stride) s += std::abs((rel[near[k]] - a).dot(nu)) <= o.plane_band_m;
     if (s > best_score) best_score = s, best_n = nu, best_p = a;
   }
-  std::vector<std::size_t>& in = det.inliers;
-  Eigen::Vector3d centroid = best_p, normal = best_n;
-  double rms = 0.0;
+  Plane plane;
+  plane.centroid = best_p;
+  plane.normal = best_n;
+  return plane;
+}
+
+/// Two rounds of TLS on the near points within the plane band of `plane`; `in` gets the inliers.
+/// False when fewer than min_points are in the band.
+bool refine_plane(const std::vector<Eigen::Vector3d>& rel, const std::vector<std::size_t>& near,
+                  const CheckerboardDetectionOptions& o, Plane& plane, std::vector<std::size_t>& in) {
   for (int round = 0; round < 2; ++round) {
     in.clear();
     for (const std::size_t i : near)
-      if (std::abs((rel[i] - centroid).dot(normal)) <= o.plane_band_m) in.push_back(i);
-    if (in.size() < o.min_points) {
-      det.termination = "too_few_points";
-      return det;
-    }
-    fit_plane(rel, in, centroid, normal, rms);
+      if (std::abs((rel[i] - plane.centroid).dot(plane.normal)) <= o.plane_band_m) in.push_back(i);
+    if (in.size() < o.min_points) return false;
+    fit_plane(rel, in, plane.centroid, plane.normal, plane.rms);
   }
+  return true;
+}
+
+/// The board image: u, v span the plane; pixel (x, y) has its centre at
+/// centroid + (x px - half) u + (y px - half) v.
+struct BoardImage {
+  Eigen::Vector3d u, v;
+  double px = 0.0;            // pixel size [m]
+  int size = 0;               // pixels per side
+  double half = 0.0;          // pixel 0's centre sits at -half along u and v from the centroid
+  double lo = 0.0, hi = 0.0;  // recorded intensities of image values 0 and 1
+  cv::Mat weight;             // blurred point count per pixel (CV_64F)
+  cv::Mat image;              // normalised intensity (CV_32F)
+};
+
+/// Median nearest-neighbour spacing of (at most 500 of) the plane points.
+double median_spacing(const std::vector<Eigen::Vector3d>& rel, const std::vector<std::size_t>& in) {
+  std::vector<Eigen::Vector3d> plane_pts;
+  plane_pts.reserve(in.size());
+  for (const std::size_t i : in) plane_pts.push_back(rel[i]);
+  const KdTree tree(plane_pts);
+  std::vector<double> spacing;
+  const std::size_t step = std::max<std::size_t>(1, in.size() / 500);
+  std::array<std::uint32_t, 2> idx{};
+  std::array<double, 2> sq{};
+  for (std::size_t k = 0; k < plane_pts.size(); k += step)
+    if (tree.knn(plane_pts[k], 2, idx.data(), sq.data()) == 2) spacing.push_back(std::sqrt(sq[1]));
+  std::nth_element(spacing.begin(), spacing.begin() + spacing.size() / 2, spacing.end());
+  return spacing[spacing.size() / 2];
+}
+
+/// The image's axes, pixel and size: the pixel is the options' or the point spacing, and the image
+/// spans the search ball; the pixel grows when that would exceed max_image_pixels.
+BoardImage image_frame(const std::vector<Eigen::Vector3d>& rel, const std::vector<std::size_t>& in,
+                       const Eigen::Vector3d& normal, double rho, const CheckerboardDetectionOptions& o) {
+  BoardImage img;
+  const Eigen::Vector3d seed_axis =
+      std::abs(normal.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
+  img.u = seed_axis.cross(normal).normalized();
+  img.v = normal.cross(img.u);
+  double px = o.pixel_m;
+  if (px <= 0.0) px = median_spacing(rel, in);
+  px = std::max(px, 2.0 * rho / (o.max_image_pixels - 1));
+  img.size = std::min(2 * static_cast<int>(std::ceil(rho / px)) + 1, o.max_image_pixels);
+  img.px = px;
+  img.half = 0.5 * (img.size - 1) * px;
+  return img;
+}
+
+/// Per pixel, the sum of the inliers' intensities and their count; `levels` gets the intensities
+/// of the inliers that fall in the image.
+void rasterise(const io::PointCloud& cloud, const std::vector<Eigen::Vector3d>& rel, const std::vector<std::size_t>& in,
+               const Eigen::Vector3d& centroid, const BoardImage& img, cv::Mat& sum, cv::Mat& weight,
+               std::vector<float>& levels) {
+  const int size = img.size;
+  const double px = img.px, half = img.half;
+  sum = cv::Mat::zeros(size, size, CV_64F);
+  weight = cv::Mat::zeros(size, size, CV_64F);
+  for (const std::size_t i : in) {
+    const Eigen::Vector3d d = rel[i] - centroid;
+    const int x = static_cast<int>(std::lround((d.dot(img.u) + half) / px));
+    const int y = static_cast<int>(std::lround((d.dot(img.v) + half) / px));
+    if (x < 0 || y < 0 || x >= size || y >= size) continue;
+    sum.at<double>(y, x) += cloud.intensity[i];
+    weight.at<double>(y, x) += 1.0;
+    levels.push_back(cloud.intensity[i]);
+  }
+}
+
+/// The 5th and 95th percentile of `levels` (sorted in place).
+void intensity_percentiles(std::vector<float>& levels, double& lo, double& hi) {
+  std::sort(levels.begin(), levels.end());
+  lo = levels[levels.size() / 20];
+  hi = levels[levels.size() - 1 - levels.size() / 20];
+}
+
+/// Normalised convolution: blur(sum) / blur(weight) fills the gaps between points without
+/// shifting edges; where no point is near, the mid grey (0.5) is used.
+void normalised_image(const cv::Mat& sum, const cv::Mat& weight, BoardImage& img) {
+  const int size = img.size;
+  const double lo = img.lo, hi = img.hi;
+  cv::Mat bs;
+  img.image = cv::Mat(size, size, CV_32F);
+  cv::GaussianBlur(sum, bs, cv::Size(0, 0), 1.0);
+  cv::GaussianBlur(weight, img.weight, cv::Size(0, 0), 1.0);
+  const cv::Mat& bw = img.weight;
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      const double w = bw.at<double>(y, x);
+      img.image.at<float>(y, x) = w > 0.05 ? static_cast<float>((bs.at<double>(y, x) / w - lo) / (hi - lo)) : 0.5f;
+    }
+}
+
+/// Saddle response (Ixy^2 - Ixx Iyy, positive at an X-junction) on a smoothing of about a quarter
+/// square.
+cv::Mat saddle_response(const cv::Mat& image, double square_px) {
+  cv::Mat smooth, ixx, iyy, ixy;
+  cv::GaussianBlur(image, smooth, cv::Size(0, 0), std::max(1.0, 0.25 * square_px));
+  cv::Sobel(smooth, ixx, CV_32F, 2, 0, 3);
+  cv::Sobel(smooth, iyy, CV_32F, 0, 2, 3);
+  cv::Sobel(smooth, ixy, CV_32F, 1, 1, 3);
+  return ixy.mul(ixy) - ixx.mul(iyy);
+}
+
+/// The strongest positive response at least `border` pixels inside the image, then suppressed (a
+/// disc of `radius`) for the next call; false when none is left.
+bool next_peak(cv::Mat& response, int size, int border, double radius, cv::Point& at) {
+  double peak = 0.0;
+  cv::Mat inner = response(cv::Rect(border, border, size - 2 * border, size - 2 * border));
+  if (inner.empty()) return false;
+  cv::minMaxLoc(inner, nullptr, &peak, nullptr, &at);
+  if (!(peak > 0.0)) return false;
+  at += cv::Point(border, border);
+  cv::circle(response, at, static_cast<int>(std::ceil(radius)), cv::Scalar(0.0), -1);
+  return true;
+}
+
+/// The sub-pixel corner near pixel `at` (a win x win search window).
+cv::Point2f refine_corner(const cv::Mat& image, const cv::Point& at, int win) {
+  std::vector<cv::Point2f> corner{cv::Point2f(static_cast<float>(at.x), static_cast<float>(at.y))};
+  cv::cornerSubPix(image, corner, cv::Size(win, win), cv::Size(-1, -1),
+                   cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 50, 1e-3));
+  return corner[0];
+}
+
+/// The X-junction test on circles of `circle_r` and 1.6 `circle_r`; `contrast` gets the lower of
+/// their contrasts.
+bool x_junction_on_two_circles(const BoardImage& img, double qx, double qy, double circle_r, double& contrast) {
+  contrast = 1.0;
+  bool x_junction = true;
+  for (const double radius : {circle_r, 1.6 * circle_r}) {
+    double c = 0.0;
+    x_junction = x_junction && ring_test(img.image, qx, qy, radius, img.lo, img.hi, c);
+    contrast = std::min(contrast, c);
+  }
+  return x_junction;
+}
+
+/// Whether at least `min_fill` of the pixels within `fill_r` of (qx, qy) have a point within about
+/// a pixel.
+bool board_is_sampled(const BoardImage& img, double qx, double qy, double fill_r, double min_fill) {
+  const int size = img.size;
+  const int x0 = std::max(0, static_cast<int>(qx - fill_r)), x1 = std::min(size - 1, static_cast<int>(qx + fill_r));
+  const int y0 = std::max(0, static_cast<int>(qy - fill_r)), y1 = std::min(size - 1, static_cast<int>(qy + fill_r));
+  int filled = 0, total = 0;
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) {
+      if ((x - qx) * (x - qx) + (y - qy) * (y - qy) > fill_r * fill_r) continue;
+      ++total;
+      filled += img.weight.at<double>(y, x) > 0.05;  // a point within about a pixel
+    }
+  return !(total == 0 || filled < min_fill * total);
+}
+
+/// Förstner precision of the corner: residuals g^T (x - q) of the gradient lines in the window
+/// give `cov_px` [pixel^2]; false when the window does not determine it.
+bool corner_covariance(const cv::Mat& image, int size, double qx, double qy, int win, Eigen::Matrix2d& cov_px) {
+  cv::Mat gx, gy;
+  cv::Sobel(image, gx, CV_64F, 1, 0, 3, 1.0 / 8.0);
+  cv::Sobel(image, gy, CV_64F, 0, 1, 3, 1.0 / 8.0);
+  Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
+  double ee = 0.0;
+  int m = 0;
+  for (int y = static_cast<int>(qy) - win; y <= static_cast<int>(qy) + win; ++y)
+    for (int x = static_cast<int>(qx) - win; x <= static_cast<int>(qx) + win; ++x) {
+      if (x < 0 || y < 0 || x >= size || y >= size) continue;
+      const Eigen::Vector2d g(gx.at<double>(y, x), gy.at<double>(y, x));
+      A += g * g.transpose();
+      const double e = g.dot(Eigen::Vector2d(x - qx, y - qy));
+      ee += e * e;
+      ++m;
+    }
+  if (m <= 2 || A.determinant() <= 0.0) return false;
+  cov_px = ee / (m - 2) * A.inverse();
+  return true;
+}
+
+/// A board corner found in the image.
+struct Corner {
+  double qx = 0.0, qy = 0.0;  // image position [pixel]
+  double contrast = 0.0;
+  Eigen::Matrix2d cov_px;     // [pixel^2]
+};
+
+/// Stages 3 and 4: the first of up to five saddle peaks, strongest first, that passes the
+/// X-junction, contrast and sampling tests and has a determined precision.
+bool find_corner(const BoardImage& img, const CheckerboardDetectionOptions& o, Corner& corner) {
+  const int size = img.size;
+  const double px = img.px;
+  // 3. Saddle response on a smoothing of about a quarter square, strongest first.
+  const double square_px = o.board_side_m / o.squares / px;
+  cv::Mat response = saddle_response(img.image, square_px);
+  const int win = std::max(3, static_cast<int>(std::lround(0.4 * square_px)));
+  const int border = win + 2;
+  const double circle_r = std::max(2.0, 0.5 * square_px);
+
+  for (int attempt = 0; attempt < 5; ++attempt) {
+    cv::Point at;
+    if (!next_peak(response, size, border, circle_r, at)) break;
+    const cv::Point2f refined = refine_corner(img.image, at, win);
+    const double qx = refined.x, qy = refined.y;
+    if (!(qx >= border && qy >= border && qx < size - border && qy < size - border)) continue;
+
+    // 4. X-junction test on two circles, then the sampling density over the board.
+    double contrast = 1.0;
+    if (!x_junction_on_two_circles(img, qx, qy, circle_r, contrast) || contrast < o.min_contrast) continue;
+    if (!board_is_sampled(img, qx, qy, 0.5 * o.board_side_m / px, o.min_fill)) continue;
+    Eigen::Matrix2d cov_px;
+    if (!corner_covariance(img.image, size, qx, qy, win, cov_px)) continue;
+    corner.qx = qx;
+    corner.qy = qy;
+    corner.contrast = contrast;
+    corner.cov_px = cov_px;
+    return true;
+  }
+  return false;
+}
+
+/// One board measurement from the points near a rough position (coordinates relative to the rough
+/// position, so the image geometry stays exact at UTM scale).
+CheckerboardDetection measure(const io::PointCloud& cloud, const Eigen::Vector3d& approx,
+                              const CheckerboardDetectionOptions& o, std::uint64_t stream) {
+  CheckerboardDetection det;
+  const double rho = search_radius(o);
+  std::vector<std::size_t> near;
+  std::vector<Eigen::Vector3d> rel;
+  gather_near(cloud, approx, rho, near, rel);
+  if (near.size() < o.min_points) {
+    det.termination = "too_few_points";
+    return det;
+  }
+
+  // 1. RANSAC plane, scored on at most 2000 of the points (evenly strided), then TLS refinement.
+  Plane plane = ransac_plane(rel, near, o, stream);
+  std::vector<std::size_t>& in = det.inliers;
+  if (!refine_plane(rel, near, o, plane, in)) {
+    det.termination = "too_few_points";
+    return det;
+  }
+  const Eigen::Vector3d& centroid = plane.centroid;
+  Eigen::Vector3d& normal = plane.normal;
+  const double rms = plane.rms;
   if (normal.dot(o.viewpoint - approx - centroid) < 0.0) normal = -normal;
   det.normal = normal;
   det.plane_rms_m = rms;
@@ -141,144 +391,139 @@ CheckerboardDetection measure(const io::PointCloud& cloud, const Eigen::Vector3d
     return det;
   }
 
-  // 2. The image: u, v span the plane; pixel (x, y) has its centre at centroid + (x0 + x px) u + ...
-  const Eigen::Vector3d seed_axis =
-      std::abs(normal.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
-  const Eigen::Vector3d u = seed_axis.cross(normal).normalized(), v = normal.cross(u);
-  double px = o.pixel_m;
-  if (px <= 0.0) {
-    // Median nearest-neighbour spacing of (at most 500 of) the plane points.
-    std::vector<Eigen::Vector3d> plane_pts;
-    plane_pts.reserve(in.size());
-    for (const std::size_t i : in) plane_pts.push_back(rel[i]);
-    const KdTree tree(plane_pts);
-    std::vector<double> spacing;
-    const std::size_t step = std::max<std::size_t>(1, in.size() / 500);
-    std::array<std::uint32_t, 2> idx{};
-    std::array<double, 2> sq{};
-    for (std::size_t k = 0; k < plane_pts.size(); k += step)
-      if (tree.knn(plane_pts[k], 2, idx.data(), sq.data()) == 2) spacing.push_back(std::sqrt(sq[1]));
-    std::nth_element(spacing.begin(), spacing.begin() + spacing.size() / 2, spacing.end());
-    px = spacing[spacing.size() / 2];
-  }
-  // The image spans the search ball; the pixel grows when that would exceed max_image_pixels.
-  px = std::max(px, 2.0 * rho / (o.max_image_pixels - 1));
-  const int size = std::min(2 * static_cast<int>(std::ceil(rho / px)) + 1, o.max_image_pixels);
-  det.pixel_m = px;
-  const double half = 0.5 * (size - 1) * px;  // pixel 0's centre sits at -half along u and v from the centroid
-  cv::Mat sum = cv::Mat::zeros(size, size, CV_64F), weight = cv::Mat::zeros(size, size, CV_64F);
+  // 2. The image: u, v span the plane; pixel (x, y) has its centre at centroid + (x px - half) u + ...
+  BoardImage img = image_frame(rel, in, normal, rho, o);
+  det.pixel_m = img.px;
+  cv::Mat sum, weight;
   std::vector<float> levels;
-  for (const std::size_t i : in) {
-    const Eigen::Vector3d d = rel[i] - centroid;
-    const int x = static_cast<int>(std::lround((d.dot(u) + half) / px));
-    const int y = static_cast<int>(std::lround((d.dot(v) + half) / px));
-    if (x < 0 || y < 0 || x >= size || y >= size) continue;
-    sum.at<double>(y, x) += cloud.intensity[i];
-    weight.at<double>(y, x) += 1.0;
-    levels.push_back(cloud.intensity[i]);
-  }
+  rasterise(cloud, rel, in, centroid, img, sum, weight, levels);
   // Intensities scaled by the 5th..95th percentile, so contrast thresholds are unit-free.
   if (levels.size() < o.min_points) {
     det.termination = "too_few_points";
     return det;
   }
-  std::sort(levels.begin(), levels.end());
-  const double lo = levels[levels.size() / 20], hi = levels[levels.size() - 1 - levels.size() / 20];
-  if (!(hi > lo)) {
+  intensity_percentiles(levels, img.lo, img.hi);
+  if (!(img.hi > img.lo)) {
     det.termination = "not_a_checkerboard";
     return det;
   }
-  // Normalised convolution: blur(sum) / blur(weight) fills the gaps between points without
-  // shifting edges; where no point is near, the mid grey (0.5) is used.
-  const double square_px = o.board_side_m / o.squares / px;
-  cv::Mat bs, bw, image(size, size, CV_32F);
-  cv::GaussianBlur(sum, bs, cv::Size(0, 0), 1.0);
-  cv::GaussianBlur(weight, bw, cv::Size(0, 0), 1.0);
-  for (int y = 0; y < size; ++y)
-    for (int x = 0; x < size; ++x) {
-      const double w = bw.at<double>(y, x);
-      image.at<float>(y, x) = w > 0.05 ? static_cast<float>((bs.at<double>(y, x) / w - lo) / (hi - lo)) : 0.5f;
-    }
+  normalised_image(sum, weight, img);
 
-  // 3. Saddle response on a smoothing of about a quarter square, strongest first.
-  cv::Mat smooth, ixx, iyy, ixy;
-  cv::GaussianBlur(image, smooth, cv::Size(0, 0), std::max(1.0, 0.25 * square_px));
-  cv::Sobel(smooth, ixx, CV_32F, 2, 0, 3);
-  cv::Sobel(smooth, iyy, CV_32F, 0, 2, 3);
-  cv::Sobel(smooth, ixy, CV_32F, 1, 1, 3);
-  cv::Mat response = ixy.mul(ixy) - ixx.mul(iyy);
-  const int win = std::max(3, static_cast<int>(std::lround(0.4 * square_px)));
-  const int border = win + 2;
-  const double circle_r = std::max(2.0, 0.5 * square_px);
-
-  for (int attempt = 0; attempt < 5; ++attempt) {
-    double peak = 0.0;
-    cv::Point at;
-    cv::Mat inner = response(cv::Rect(border, border, size - 2 * border, size - 2 * border));
-    if (inner.empty()) break;
-    cv::minMaxLoc(inner, nullptr, &peak, nullptr, &at);
-    if (!(peak > 0.0)) break;
-    at += cv::Point(border, border);
-    // Suppress this peak for the next attempt.
-    cv::circle(response, at, static_cast<int>(std::ceil(circle_r)), cv::Scalar(0.0), -1);
-
-    std::vector<cv::Point2f> corner{cv::Point2f(static_cast<float>(at.x), static_cast<float>(at.y))};
-    cv::cornerSubPix(image, corner, cv::Size(win, win), cv::Size(-1, -1),
-                     cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 50, 1e-3));
-    const double qx = corner[0].x, qy = corner[0].y;
-    if (!(qx >= border && qy >= border && qx < size - border && qy < size - border)) continue;
-
-    // 4. X-junction test on two circles, then the sampling density over the board.
-    double contrast = 1.0;
-    bool x_junction = true;
-    for (const double radius : {circle_r, 1.6 * circle_r}) {
-      double c = 0.0;
-      x_junction = x_junction && ring_test(image, qx, qy, radius, lo, hi, c);
-      contrast = std::min(contrast, c);
-    }
-    if (!x_junction || contrast < o.min_contrast) continue;
-    const double fill_r = 0.5 * o.board_side_m / px;
-    int filled = 0, total = 0;
-    for (int y = std::max(0, static_cast<int>(qy - fill_r)); y <= std::min(size - 1, static_cast<int>(qy + fill_r)); ++y)
-      for (int x = std::max(0, static_cast<int>(qx - fill_r)); x <= std::min(size - 1, static_cast<int>(qx + fill_r)); ++x) {
-        if ((x - qx) * (x - qx) + (y - qy) * (y - qy) > fill_r * fill_r) continue;
-        ++total;
-        filled += bw.at<double>(y, x) > 0.05;  // a point within about a pixel
-      }
-    if (total == 0 || filled < o.min_fill * total) continue;
-
-    // Förstner precision of the corner: residuals g^T (x - q) of the gradient lines in the window.
-    cv::Mat gx, gy;
-    cv::Sobel(image, gx, CV_64F, 1, 0, 3, 1.0 / 8.0);
-    cv::Sobel(image, gy, CV_64F, 0, 1, 3, 1.0 / 8.0);
-    Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
-    double ee = 0.0;
-    int m = 0;
-    for (int y = static_cast<int>(qy) - win; y <= static_cast<int>(qy) + win; ++y)
-      for (int x = static_cast<int>(qx) - win; x <= static_cast<int>(qx) + win; ++x) {
-        if (x < 0 || y < 0 || x >= size || y >= size) continue;
-        const Eigen::Vector2d g(gx.at<double>(y, x), gy.at<double>(y, x));
-        A += g * g.transpose();
-        const double e = g.dot(Eigen::Vector2d(x - qx, y - qy));
-        ee += e * e;
-        ++m;
-      }
-    if (m <= 2 || A.determinant() <= 0.0) continue;
-    const Eigen::Matrix2d cov_px = ee / (m - 2) * A.inverse();
-
-    // 5. Back to 3-D on the plane.
-    Eigen::Matrix<double, 3, 2> B;
-    B << u, v;
-    det.centre = approx + centroid + (qx * px - half) * u + (qy * px - half) * v;
-    det.covariance = px * px * B * cov_px * B.transpose() +
-                     (rms * rms / static_cast<double>(in.size())) * normal * normal.transpose();
-    det.contrast = contrast;
-    det.valid = true;
-    det.termination = "detected";
+  // 3 + 4. The corner.
+  Corner corner;
+  if (!find_corner(img, o, corner)) {
+    det.termination = "no_saddle";
     return det;
   }
-  det.termination = "no_saddle";
+
+  // 5. Back to 3-D on the plane.
+  const double px = img.px, half = img.half, qx = corner.qx, qy = corner.qy;
+  const Eigen::Vector3d &u = img.u, &v = img.v;
+  Eigen::Matrix<double, 3, 2> B;
+  B << u, v;
+  det.centre = approx + centroid + (qx * px - half) * u + (qy * px - half) * v;
+  det.covariance = px * px * B * corner.cov_px * B.transpose() +
+                   (rms * rms / static_cast<double>(in.size())) * normal * normal.transpose();
+  det.contrast = corner.contrast;
+  det.valid = true;
+  det.termination = "detected";
   return det;
+}
+
+/// The spread of the scan's intensities: 99th minus 1st percentile.
+double intensity_range(const io::PointCloud& cloud) {
+  const std::size_t n = cloud.size();
+  std::vector<float> sorted_i(cloud.intensity);
+  std::sort(sorted_i.begin(), sorted_i.end());
+  return sorted_i[n - 1 - n / 100] - sorted_i[n / 100];
+}
+
+/// Edge points: those whose k neighbours (within a quarter board side) span a large share of the
+/// scan's intensity range, an edge between a dark and a bright surface.
+std::vector<char> edge_points(const io::PointCloud& cloud, const std::vector<Eigen::Vector3d>& rel,
+                              const CheckerboardDetectionOptions& options) {
+  const std::size_t n = rel.size();
+  const double range = intensity_range(cloud);
+  const KdTree tree(rel);
+  const auto k = static_cast<std::size_t>(options.contrast_neighbors);
+  const double reach = 0.25 * options.board_side_m;
+  std::vector<char> edge(n, 0);
+#pragma omp parallel num_threads(options.threads)
+  {
+    std::vector<std::uint32_t> idx(k);
+    std::vector<double> sq(k);
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
+      const std::size_t found = tree.knn(rel[static_cast<std::size_t>(i)], k, idx.data(), sq.data(), reach * reach);
+      if (found < 3) continue;
+      float lo = cloud.intensity[idx[0]], hi = lo;
+      for (std::size_t j = 1; j < found; ++j) lo = std::min(lo, cloud.intensity[idx[j]]), hi = std::max(hi, cloud.intensity[idx[j]]);
+      // The Michelson contrast of the X-junction test, and a step of a fair share of the scan's
+      // range (so intensity noise on dark surfaces is no edge).
+      const double step = double(hi) - double(lo);
+      edge[static_cast<std::size_t>(i)] =
+          step > options.min_contrast * range && step / std::max(1e-9, double(hi) + double(lo)) > options.min_contrast;
+    }
+  }
+  return edge;
+}
+
+/// The mean edge point of every cell of `cell` metres holding at least four, in cloud coordinates.
+std::vector<Eigen::Vector3d> edge_cell_means(const std::vector<Eigen::Vector3d>& rel, const std::vector<char>& edge,
+                                             const Eigen::Vector3d& origin, double cell) {
+  VoxelHash hash(1024);
+  std::vector<Eigen::Vector3d> cell_sum;
+  std::vector<std::size_t> cell_count;
+  for (std::size_t i = 0; i < rel.size(); ++i) {
+    if (!edge[i]) continue;
+    bool inserted = false;
+    const std::uint32_t c = hash.insert(voxel_key(rel[i], 1.0 / cell), inserted);
+    if (inserted) cell_sum.emplace_back(Eigen::Vector3d::Zero()), cell_count.push_back(0);
+    cell_sum[c] += rel[i];
+    ++cell_count[c];
+  }
+  std::vector<Eigen::Vector3d> seeds;
+  for (std::size_t c = 0; c < cell_sum.size(); ++c)
+    if (cell_count[c] >= 4) seeds.push_back(origin + cell_sum[c] / static_cast<double>(cell_count[c]));
+  return seeds;
+}
+
+/// Each seed measured, then measured again at the centre it found (the image then holds the whole
+/// board, centred).
+std::vector<CheckerboardDetection> measure_seeds(const io::PointCloud& cloud, const std::vector<Eigen::Vector3d>& seeds,
+                                                 const CheckerboardDetectionOptions& options) {
+  std::vector<CheckerboardDetection> found(seeds.size());
+#pragma omp parallel for schedule(dynamic, 1) num_threads(options.threads)
+  for (std::ptrdiff_t j = 0; j < static_cast<std::ptrdiff_t>(seeds.size()); ++j) {
+    const auto s = static_cast<std::uint64_t>(j);
+    CheckerboardDetection d = measure(cloud, seeds[static_cast<std::size_t>(j)], options, 2 * s);
+    if (d.valid) d = measure(cloud, d.centre, options, 2 * s + 1);
+    found[static_cast<std::size_t>(j)] = std::move(d);
+  }
+  return found;
+}
+
+/// The valid detections, most inliers first, each kept unless within half a board side of one kept
+/// before; the rejected and duplicates counted.
+void keep_distinct(std::vector<CheckerboardDetection>& found, const CheckerboardDetectionOptions& options,
+                   CheckerboardDetectionResult& result) {
+  std::vector<std::size_t> order;
+  for (std::size_t j = 0; j < found.size(); ++j) {
+    if (found[j].valid) order.push_back(j);
+    else ++result.rejected;
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return found[a].inliers.size() > found[b].inliers.size(); });
+  for (const std::size_t j : order) {
+    const bool duplicate = std::any_of(result.boards.begin(), result.boards.end(), [&](const CheckerboardDetection& b) {
+      return (b.centre - found[j].centre).norm() < 0.5 * options.board_side_m;
+    });
+    if (duplicate) {
+      ++result.duplicates;
+      continue;
+    }
+    result.boards.push_back(std::move(found[j]));
+  }
 }
 
 }  // namespace
@@ -319,74 +564,12 @@ CheckerboardDetectionResult detect_checkerboards(const io::PointCloud& cloud, co
   const Eigen::Vector3d origin = cloud.points.front();
   std::vector<Eigen::Vector3d> rel(n);
   for (std::size_t i = 0; i < n; ++i) rel[i] = cloud.points[i] - origin;
-  std::vector<float> sorted_i(cloud.intensity);
-  std::sort(sorted_i.begin(), sorted_i.end());
-  const double range = sorted_i[n - 1 - n / 100] - sorted_i[n / 100];
-  const KdTree tree(rel);
-  const auto k = static_cast<std::size_t>(options.contrast_neighbors);
-  const double reach = 0.25 * options.board_side_m;
-  std::vector<char> edge(n, 0);
-#pragma omp parallel num_threads(options.threads)
-  {
-    std::vector<std::uint32_t> idx(k);
-    std::vector<double> sq(k);
-#pragma omp for schedule(static)
-    for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
-      const std::size_t found = tree.knn(rel[static_cast<std::size_t>(i)], k, idx.data(), sq.data(), reach * reach);
-      if (found < 3) continue;
-      float lo = cloud.intensity[idx[0]], hi = lo;
-      for (std::size_t j = 1; j < found; ++j) lo = std::min(lo, cloud.intensity[idx[j]]), hi = std::max(hi, cloud.intensity[idx[j]]);
-      // The Michelson contrast of the X-junction test, and a step of a fair share of the scan's
-      // range (so intensity noise on dark surfaces is no edge).
-      const double step = double(hi) - double(lo);
-      edge[static_cast<std::size_t>(i)] =
-          step > options.min_contrast * range && step / std::max(1e-9, double(hi) + double(lo)) > options.min_contrast;
-    }
-  }
-  const double cell = 0.5 * options.board_side_m;
-  VoxelHash hash(1024);
-  std::vector<Eigen::Vector3d> cell_sum;
-  std::vector<std::size_t> cell_count;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!edge[i]) continue;
-    bool inserted = false;
-    const std::uint32_t c = hash.insert(voxel_key(rel[i], 1.0 / cell), inserted);
-    if (inserted) cell_sum.emplace_back(Eigen::Vector3d::Zero()), cell_count.push_back(0);
-    cell_sum[c] += rel[i];
-    ++cell_count[c];
-  }
-  std::vector<Eigen::Vector3d> seeds;
-  for (std::size_t c = 0; c < cell_sum.size(); ++c)
-    if (cell_count[c] >= 4) seeds.push_back(origin + cell_sum[c] / static_cast<double>(cell_count[c]));
+  const std::vector<char> edge = edge_points(cloud, rel, options);
+  const std::vector<Eigen::Vector3d> seeds = edge_cell_means(rel, edge, origin, 0.5 * options.board_side_m);
   result.candidates = seeds.size();
 
-  // Each seed measured, then measured again at the centre it found (the image then holds the whole
-  // board, centred).
-  std::vector<CheckerboardDetection> found(seeds.size());
-#pragma omp parallel for schedule(dynamic, 1) num_threads(options.threads)
-  for (std::ptrdiff_t j = 0; j < static_cast<std::ptrdiff_t>(seeds.size()); ++j) {
-    const auto s = static_cast<std::uint64_t>(j);
-    CheckerboardDetection d = measure(cloud, seeds[static_cast<std::size_t>(j)], options, 2 * s);
-    if (d.valid) d = measure(cloud, d.centre, options, 2 * s + 1);
-    found[static_cast<std::size_t>(j)] = std::move(d);
-  }
-  std::vector<std::size_t> order;
-  for (std::size_t j = 0; j < found.size(); ++j) {
-    if (found[j].valid) order.push_back(j);
-    else ++result.rejected;
-  }
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return found[a].inliers.size() > found[b].inliers.size(); });
-  for (const std::size_t j : order) {
-    const bool duplicate = std::any_of(result.boards.begin(), result.boards.end(), [&](const CheckerboardDetection& b) {
-      return (b.centre - found[j].centre).norm() < 0.5 * options.board_side_m;
-    });
-    if (duplicate) {
-      ++result.duplicates;
-      continue;
-    }
-    result.boards.push_back(std::move(found[j]));
-  }
+  std::vector<CheckerboardDetection> found = measure_seeds(cloud, seeds, options);
+  keep_distinct(found, options, result);
   result.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

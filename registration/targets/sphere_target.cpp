@@ -101,6 +101,321 @@ std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t stream) {
 
 enum class Verdict { Accepted, TooFewPoints, NotConverged, RadiusMisfit, Rms, Coverage, Surroundings };
 
+/// Normal equations of the current inlier set (Franaszek et al. 2009, eq. 7:
+/// J_i = [-(p_i - c)^T / |p_i - c|, -1]), with the centre relative to the initial one.
+struct SphereNormalEquations {
+  SphereNormalEquations(const std::vector<Eigen::Vector3d>& points, const std::vector<std::size_t>& indices,
+                        const Eigen::Vector3d& initial_centre, int unknowns, double band)
+      : points(points), indices(indices), initial_centre(initial_centre), u(unknowns), band(band) {}
+
+  /// Rebuilds N, g and ss at centre offset c and radius R; `inliers` gets the points within the band.
+  void build(const Eigen::Vector3d& c, double R, std::vector<std::size_t>& inliers) {
+    N.setZero();
+    g.setZero();
+    ss = 0.0;
+    inliers.clear();
+    for (const std::size_t i : indices) {
+      const Eigen::Vector3d v = points[i] - initial_centre - c;
+      const double dist = v.norm();
+      const double r = dist - R;
+      if (std::abs(r) > band || dist < 1e-12) continue;
+      Eigen::Vector4d J;
+      J << -v / dist, -1.0;
+      N.topLeftCorner(u, u) += J.head(u) * J.head(u).transpose();
+      g.head(u) += J.head(u) * r;
+      ss += r * r;
+      inliers.push_back(i);
+    }
+  }
+
+  const std::vector<Eigen::Vector3d>& points;
+  const std::vector<std::size_t>& indices;
+  const Eigen::Vector3d& initial_centre;
+  int u;        // unknowns [cx, cy, cz(, R)]
+  double band;  // inlier band [m]
+  Eigen::Matrix4d N;
+  Eigen::Vector4d g;
+  double ss = 0.0;  // sum of squared residuals of the inliers
+};
+
+/// Gauss-Newton from (c, R) until the step falls below convergence_m, the inliers run out or N is
+/// singular; records the iterations, convergence and termination in `fit`.
+void gauss_newton(SphereNormalEquations& eq, const SphereFitOptions& options, Eigen::Vector3d& c, double& R,
+                  SphereFit& fit) {
+  const int u = eq.u;
+  for (fit.iterations = 0; fit.iterations < options.max_iterations;) {
+    eq.build(c, R, fit.inliers);
+    if (fit.inliers.size() < static_cast<std::size_t>(u + 1)) {
+      fit.termination = "too_few_points";
+      break;
+    }
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu(eq.N.topLeftCorner(u, u));
+    if (lu.rank() < u) {
+      fit.termination = "singular";
+      break;
+    }
+    const Eigen::VectorXd step = -lu.solve(eq.g.head(u));
+    c += step.head<3>();
+    if (options.estimate_radius) R += step(3);
+    ++fit.iterations;
+    if (step.head<3>().norm() < options.convergence_m && (u == 3 || std::abs(step(3)) < options.convergence_m)) {
+      fit.converged = true;
+      fit.termination = "converged";
+      break;
+    }
+  }
+}
+
+/// Precision at the solution: sigma0 and RMS of the inliers, covariance sigma0^2 N^-1.
+void set_precision(const SphereNormalEquations& eq, bool estimate_radius, SphereFit& fit) {
+  const int u = eq.u;
+  const std::size_t n = fit.inliers.size();
+  const double sigma0_sq = eq.ss / static_cast<double>(n - u);
+  fit.sigma0_m = std::sqrt(sigma0_sq);
+  fit.rms_m = std::sqrt(eq.ss / static_cast<double>(n));
+  const Eigen::MatrixXd Ninv = eq.N.topLeftCorner(u, u).inverse();
+  fit.covariance = sigma0_sq * Ninv.topLeftCorner<3, 3>();
+  if (estimate_radius) fit.radius_sigma_m = std::sqrt(sigma0_sq * Ninv(3, 3));
+}
+
+/// Coverage: spread of the inliers' directions across the plane normal to their mean direction
+/// (left as it is when the directions cancel).
+void set_coverage(const std::vector<Eigen::Vector3d>& points, SphereFit& fit) {
+  const std::size_t n = fit.inliers.size();
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const std::size_t i : fit.inliers) mean += (points[i] - fit.centre).normalized();
+  if (mean.norm() > 1e-12) {
+    const Eigen::Vector3d m = mean.normalized();
+    Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+    for (const std::size_t i : fit.inliers) {
+      const Eigen::Vector3d d = (points[i] - fit.centre).normalized();
+      const Eigen::Vector3d t = d - d.dot(m) * m;
+      S += t * t.transpose();
+    }
+    S /= static_cast<double>(n);
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+    eig.computeDirect(S, Eigen::EigenvaluesOnly);
+    fit.coverage = std::min(1.0, 2.0 * std::sqrt(std::max(0.0, eig.eigenvalues()(1))));
+  }
+}
+
+void check_finite(const io::PointCloud& cloud) {
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (!cloud.points[i].allFinite()) {
+      throw std::invalid_argument("detect_spheres: point " + std::to_string(i) + " is not finite");
+    }
+  }
+}
+
+/// A peak of the Hough votes: its cell in the vote grid, the votes in its block and their mean.
+struct Candidate {
+  std::uint32_t cell;
+  std::uint32_t votes;
+  Eigen::Vector3d seed;
+};
+
+/// Votes in the 3x3x3 cells around each cell.
+std::vector<std::uint32_t> block_counts(const CellGrid& vote_grid) {
+  const std::size_t cells = vote_grid.keys.size();
+  std::vector<std::uint32_t> block(cells, 0);
+  for (std::uint32_t c = 0; c < cells; ++c)
+    vote_grid.around(vote_grid.keys[c], 1, [&](std::uint32_t o) { block[c] += vote_grid.size_of(o); });
+  return block;
+}
+
+/// Whether cell c's block count is a local maximum (ties to the lower cell index).
+bool is_block_maximum(const CellGrid& vote_grid, const std::vector<std::uint32_t>& block, std::uint32_t c) {
+  bool is_max = true;
+  vote_grid.around(vote_grid.keys[c], 1, [&](std::uint32_t o) {
+    if (block[o] > block[c] || (block[o] == block[c] && o < c)) is_max = false;
+  });
+  return is_max;
+}
+
+/// Mean of the votes in the block around cell c.
+Eigen::Vector3d block_mean(const CellGrid& vote_grid, const std::vector<Eigen::Vector3d>& votes,
+                           const std::vector<std::uint32_t>& block, std::uint32_t c) {
+  Eigen::Vector3d seed = Eigen::Vector3d::Zero();
+  vote_grid.around(vote_grid.keys[c], 1, [&](std::uint32_t o) {
+    for (std::uint32_t j = vote_grid.start[o]; j < vote_grid.start[o + 1]; ++j) seed += votes[vote_grid.items[j]];
+  });
+  seed /= static_cast<double>(block[c]);
+  return seed;
+}
+
+/// Points in the cells whose centre lies within R + 2 cells of `seed`.
+std::size_t points_around(const CellGrid& point_grid, const Eigen::Vector3d& seed, double R, double cell) {
+  const int reach = static_cast<int>(std::ceil((R + 2.0 * cell) / cell));
+  const double reach2 = std::pow(R + 2.0 * cell, 2);
+  std::size_t near = 0;
+  const VoxelKey sk = voxel_key(seed, 1.0 / cell);
+  point_grid.around(sk, reach, [&](std::uint32_t o) {
+    const VoxelKey& k = point_grid.keys[o];
+    const Eigen::Vector3d mid((k.x + 0.5) * cell, (k.y + 0.5) * cell, (k.z + 0.5) * cell);
+    if ((mid - seed).squaredNorm() <= reach2) near += point_grid.size_of(o);
+  });
+  return near;
+}
+
+/// Local maxima of the block counts that pass the concentration test, most votes first, at most
+/// max_candidates.
+std::vector<Candidate> find_candidates(const CellGrid& vote_grid, const CellGrid& point_grid,
+                                       const std::vector<Eigen::Vector3d>& votes, double R, double cell,
+                                       const SphereDetectionOptions& options) {
+  const std::size_t cells = vote_grid.keys.size();
+  const std::vector<std::uint32_t> block = block_counts(vote_grid);
+  std::vector<Candidate> candidates;
+  const auto min_block = static_cast<std::uint32_t>(std::max<std::size_t>(5, options.min_points / 2));
+  for (std::uint32_t c = 0; c < cells; ++c) {
+    if (block[c] < min_block) continue;
+    if (!is_block_maximum(vote_grid, block, c)) continue;
+    const Eigen::Vector3d seed = block_mean(vote_grid, votes, block, c);
+    // Density-free concentration test: a sphere's votes are most of the points within R of its
+    // centre; a plane's votes near any cell are a small share of the plane points there.
+    const std::size_t near = points_around(point_grid, seed, R, cell);
+    if (near == 0 || static_cast<double>(block[c]) < options.min_vote_ratio * static_cast<double>(near)) continue;
+    candidates.push_back({c, block[c], seed});
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.votes > b.votes; });
+  if (candidates.size() > options.max_candidates) candidates.resize(options.max_candidates);
+  return candidates;
+}
+
+/// What every candidate's fit reads (shared, read-only, by the threads).
+struct SphereSearch {
+  const std::vector<Eigen::Vector3d>& pts;  // relative to `origin`
+  const std::vector<Eigen::Vector3d>& normals;
+  const CellGrid& vote_grid;
+  const CellGrid& point_grid;
+  const SphereDetectionOptions& options;
+  const Eigen::Vector3d& origin;
+  double R, cell, band;
+  SphereFitOptions free_radius;  // options.fit with the radius estimated
+};
+
+/// The votes of the 3x3x3 block around `cell`.
+void block_voters(const CellGrid& vote_grid, std::uint32_t cell, std::vector<std::uint32_t>& voters) {
+  voters.clear();
+  vote_grid.around(vote_grid.keys[cell], 1, [&](std::uint32_t o) {
+    for (std::uint32_t k = vote_grid.start[o]; k < vote_grid.start[o + 1]; ++k) voters.push_back(vote_grid.items[k]);
+  });
+}
+
+/// Points of `hood` within the inlier band of the sphere of radius R about `centre`.
+std::size_t shell_count(const SphereSearch& s, const std::vector<std::size_t>& hood, const Eigen::Vector3d& centre) {
+  std::size_t count = 0;
+  for (const std::size_t i : hood) count += std::abs((s.pts[i] - centre).norm() - s.R) <= s.band;
+  return count;
+}
+
+/// RANSAC over centres from two voters' points and normals, keeping the one with the most points
+/// in the shell (the seed unless beaten); `stream` selects the candidate's own engine.
+Eigen::Vector3d ransac_centre(const SphereSearch& s, const Candidate& cand, const std::vector<std::size_t>& hood,
+                              const std::vector<std::uint32_t>& voters, std::uint64_t stream) {
+  const SphereDetectionOptions& options = s.options;
+  Eigen::Vector3d best = cand.seed;
+  std::size_t best_score = shell_count(s, hood, best);
+  std::mt19937_64 rng(mix_seed(options.seed, stream));
+  std::uniform_int_distribution<std::size_t> pick(0, voters.size() - 1);
+  for (int it = 0; it < options.ransac_iterations && voters.size() >= 2; ++it) {
+    const std::size_t a = voters[pick(rng)], b = voters[pick(rng)];
+    if (a == b) continue;
+    Eigen::Vector3d centre;
+    double radius = 0.0, gap = 0.0;
+    if (!sphere_from_two_normals(s.pts[a], s.normals[a], s.pts[b], s.normals[b], centre, radius, gap)) continue;
+    if (std::abs(radius - s.R) > options.ransac_radius_tolerance_m || gap > options.ransac_radius_tolerance_m) continue;
+    const std::size_t score = shell_count(s, hood, centre);
+    if (score > best_score) best_score = score, best = centre;
+  }
+  return best;
+}
+
+/// Points of `hood` beyond the inlier band but within 1.5 R of the fitted centre, on the scanner's
+/// side: the surroundings a real sphere on a stand does not have.
+std::size_t front_shell_count(const SphereSearch& s, const std::vector<std::size_t>& hood, const SphereFit& fit) {
+  const Eigen::Vector3d w = s.options.viewpoint - s.origin - fit.centre;
+  std::size_t front = 0;
+  for (const std::size_t i : hood) {
+    const Eigen::Vector3d d = s.pts[i] - fit.centre;
+    const double dist = d.norm();
+    front += dist > s.R + s.band && dist < 1.5 * s.R && d.dot(w) > 0.0;
+  }
+  return front;
+}
+
+/// The acceptance tests on a candidate's fit, in order; the first that fails names the verdict.
+Verdict judge(const SphereSearch& s, const std::vector<std::size_t>& hood, const SphereFit& fit) {
+  const SphereDetectionOptions& options = s.options;
+  if (fit.inliers.size() < options.min_points) return Verdict::TooFewPoints;
+  if (!fit.converged) return Verdict::NotConverged;
+  // Radius misfit: the free-radius estimate on the same neighbourhood must agree with R.
+  const SphereFit loose = options.fit.estimate_radius ? fit : fit_sphere(s.pts, hood, fit.centre, s.free_radius);
+  const double tol = options.max_radius_misfit_m;
+  if (!loose.converged || std::abs(loose.radius_m - s.R) > tol || loose.radius_sigma_m > 0.5 * tol) {
+    return Verdict::RadiusMisfit;
+  }
+  if (fit.rms_m > options.max_rms_m) return Verdict::Rms;
+  if (fit.coverage < options.min_coverage) return Verdict::Coverage;
+  const std::size_t front = front_shell_count(s, hood, fit);
+  if (static_cast<double>(front) > options.max_front_shell_ratio * static_cast<double>(fit.inliers.size()))
+    return Verdict::Surroundings;
+  return Verdict::Accepted;
+}
+
+/// RANSAC and least squares for every candidate, in parallel: its fit and the verdict on it.
+void fit_candidates(const SphereSearch& s, const std::vector<Candidate>& candidates, std::vector<SphereFit>& fits,
+                    std::vector<Verdict>& verdicts) {
+  const double R = s.R, cell = s.cell, band = s.band;
+#pragma omp parallel num_threads(s.options.threads)
+  {
+    std::vector<std::size_t> hood;
+    std::vector<std::uint32_t> voters;
+#pragma omp for schedule(dynamic, 4)
+    for (std::ptrdiff_t j = 0; j < static_cast<std::ptrdiff_t>(candidates.size()); ++j) {
+      const Candidate& cand = candidates[static_cast<std::size_t>(j)];
+      const double radius = std::max(R + 2.0 * cell + band, 1.5 * R + cell);  // + the front shell
+      s.point_grid.within(s.pts, cand.seed, radius, hood);
+      block_voters(s.vote_grid, cand.cell, voters);
+      const Eigen::Vector3d best = ransac_centre(s, cand, hood, voters, static_cast<std::uint64_t>(j));
+      SphereFit fit = fit_sphere(s.pts, hood, best, s.options.fit);
+      verdicts[static_cast<std::size_t>(j)] = judge(s, hood, fit);
+      fits[static_cast<std::size_t>(j)] = std::move(fit);
+    }
+  }
+}
+
+/// Serial tally and duplicate removal: strongest first (inlier count, then candidate order); the
+/// kept centres are shifted back by `origin`.
+void tally_and_keep_distinct(const std::vector<Verdict>& verdicts, std::vector<SphereFit>& fits,
+                             const Eigen::Vector3d& origin, double R, SphereDetectionResult& result) {
+  std::vector<std::size_t> order;
+  for (std::size_t j = 0; j < verdicts.size(); ++j) {
+    switch (verdicts[j]) {
+      case Verdict::Accepted: order.push_back(j); break;
+      case Verdict::TooFewPoints: ++result.rejected.too_few_points; break;
+      case Verdict::NotConverged: ++result.rejected.not_converged; break;
+      case Verdict::RadiusMisfit: ++result.rejected.radius_misfit; break;
+      case Verdict::Rms: ++result.rejected.rms; break;
+      case Verdict::Coverage: ++result.rejected.coverage; break;
+      case Verdict::Surroundings: ++result.rejected.surroundings; break;
+    }
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return fits[a].inliers.size() > fits[b].inliers.size(); });
+  for (const std::size_t j : order) {
+    const bool duplicate = std::any_of(result.spheres.begin(), result.spheres.end(), [&](const SphereFit& s) {
+      return (s.centre - origin - fits[j].centre).norm() < R;
+    });
+    if (duplicate) {
+      ++result.rejected.duplicate;
+      continue;
+    }
+    fits[j].centre += origin;
+    result.spheres.push_back(std::move(fits[j]));
+  }
+}
+
 }  // namespace
 
 void SphereFitOptions::validate() const {
@@ -132,58 +447,15 @@ SphereFit fit_sphere(const std::vector<Eigen::Vector3d>& points, const std::vect
   validate_as("SphereFitOptions", options);
   // Unknowns [cx, cy, cz(, R)], relative to the initial centre so sums stay exact at UTM scale.
   const int u = options.estimate_radius ? 4 : 3;
-  const double band = options.inlier_band_m;
+  SphereNormalEquations eq(points, indices, initial_centre, u, options.inlier_band_m);
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
   double R = options.radius_m;
   SphereFit fit;
   fit.termination = "max_iterations";
+  gauss_newton(eq, options, c, R, fit);
 
-  Eigen::Matrix4d N;
-  Eigen::Vector4d g;
-  double ss = 0.0;
-  // Normal equations of the current inlier set (Franaszek et al. 2009, eq. 7: J_i = [-(p_i - c)^T / |p_i - c|, -1]).
-  auto normal_equations = [&]() {
-    N.setZero();
-    g.setZero();
-    ss = 0.0;
-    fit.inliers.clear();
-    for (const std::size_t i : indices) {
-      const Eigen::Vector3d v = points[i] - initial_centre - c;
-      const double dist = v.norm();
-      const double r = dist - R;
-      if (std::abs(r) > band || dist < 1e-12) continue;
-      Eigen::Vector4d J;
-      J << -v / dist, -1.0;
-      N.topLeftCorner(u, u) += J.head(u) * J.head(u).transpose();
-      g.head(u) += J.head(u) * r;
-      ss += r * r;
-      fit.inliers.push_back(i);
-    }
-  };
-
-  for (fit.iterations = 0; fit.iterations < options.max_iterations;) {
-    normal_equations();
-    if (fit.inliers.size() < static_cast<std::size_t>(u + 1)) {
-      fit.termination = "too_few_points";
-      break;
-    }
-    const Eigen::FullPivLU<Eigen::MatrixXd> lu(N.topLeftCorner(u, u));
-    if (lu.rank() < u) {
-      fit.termination = "singular";
-      break;
-    }
-    const Eigen::VectorXd step = -lu.solve(g.head(u));
-    c += step.head<3>();
-    if (options.estimate_radius) R += step(3);
-    ++fit.iterations;
-    if (step.head<3>().norm() < options.convergence_m && (u == 3 || std::abs(step(3)) < options.convergence_m)) {
-      fit.converged = true;
-      fit.termination = "converged";
-      break;
-    }
-  }
   // Final inlier set and precision at the solution (sigma0^2 N^-1).
-  if (fit.termination != "too_few_points" && fit.termination != "singular") normal_equations();
+  if (fit.termination != "too_few_points" && fit.termination != "singular") eq.build(c, R, fit.inliers);
   const std::size_t n = fit.inliers.size();
   fit.centre = initial_centre + c;
   fit.radius_m = R;
@@ -192,29 +464,8 @@ SphereFit fit_sphere(const std::vector<Eigen::Vector3d>& points, const std::vect
     if (fit.termination != "singular") fit.termination = "too_few_points";
     return fit;
   }
-  const double sigma0_sq = ss / static_cast<double>(n - u);
-  fit.sigma0_m = std::sqrt(sigma0_sq);
-  fit.rms_m = std::sqrt(ss / static_cast<double>(n));
-  const Eigen::MatrixXd Ninv = N.topLeftCorner(u, u).inverse();
-  fit.covariance = sigma0_sq * Ninv.topLeftCorner<3, 3>();
-  if (options.estimate_radius) fit.radius_sigma_m = std::sqrt(sigma0_sq * Ninv(3, 3));
-
-  // Coverage: spread of the inliers' directions across the plane normal to their mean direction.
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const std::size_t i : fit.inliers) mean += (points[i] - fit.centre).normalized();
-  if (mean.norm() > 1e-12) {
-    const Eigen::Vector3d m = mean.normalized();
-    Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
-    for (const std::size_t i : fit.inliers) {
-      const Eigen::Vector3d d = (points[i] - fit.centre).normalized();
-      const Eigen::Vector3d t = d - d.dot(m) * m;
-      S += t * t.transpose();
-    }
-    S /= static_cast<double>(n);
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-    eig.computeDirect(S, Eigen::EigenvaluesOnly);
-    fit.coverage = std::min(1.0, 2.0 * std::sqrt(std::max(0.0, eig.eigenvalues()(1))));
-  }
+  set_precision(eq, options.estimate_radius, fit);
+  set_coverage(points, fit);
   return fit;
 }
 
@@ -224,11 +475,7 @@ SphereDetectionResult detect_spheres(const io::PointCloud& cloud, const SphereDe
   SphereDetectionResult result;
   const std::size_t n = cloud.size();
   if (n < options.min_points) return result;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!cloud.points[i].allFinite()) {
-      throw std::invalid_argument("detect_spheres: point " + std::to_string(i) + " is not finite");
-    }
-  }
+  check_finite(cloud);
   const double R = options.fit.radius_m;
   const double cell = options.vote_cell_m > 0.0 ? options.vote_cell_m : R / 3.0;
 
@@ -248,48 +495,7 @@ SphereDetectionResult detect_spheres(const io::PointCloud& cloud, const SphereDe
   std::vector<Eigen::Vector3d> votes(n);
   for (std::size_t i = 0; i < n; ++i) votes[i] = pts[i] - R * normals[i];
   const CellGrid vote_grid(votes, cell), point_grid(pts, cell);
-  const std::size_t cells = vote_grid.keys.size();
-  std::vector<std::uint32_t> block(cells, 0);  // votes in the 3x3x3 cells around each cell
-  for (std::uint32_t c = 0; c < cells; ++c)
-    vote_grid.around(vote_grid.keys[c], 1, [&](std::uint32_t o) { block[c] += vote_grid.size_of(o); });
-
-  struct Candidate {
-    std::uint32_t cell;
-    std::uint32_t votes;
-    Eigen::Vector3d seed;
-  };
-  std::vector<Candidate> candidates;
-  const auto min_block = static_cast<std::uint32_t>(std::max<std::size_t>(5, options.min_points / 2));
-  const int reach = static_cast<int>(std::ceil((R + 2.0 * cell) / cell));
-  const double reach2 = std::pow(R + 2.0 * cell, 2);
-  for (std::uint32_t c = 0; c < cells; ++c) {
-    if (block[c] < min_block) continue;
-    // A local maximum of the block count (ties to the lower cell index).
-    bool is_max = true;
-    vote_grid.around(vote_grid.keys[c], 1, [&](std::uint32_t o) {
-      if (block[o] > block[c] || (block[o] == block[c] && o < c)) is_max = false;
-    });
-    if (!is_max) continue;
-    Eigen::Vector3d seed = Eigen::Vector3d::Zero();
-    vote_grid.around(vote_grid.keys[c], 1, [&](std::uint32_t o) {
-      for (std::uint32_t j = vote_grid.start[o]; j < vote_grid.start[o + 1]; ++j) seed += votes[vote_grid.items[j]];
-    });
-    seed /= static_cast<double>(block[c]);
-    // Density-free concentration test: a sphere's votes are most of the points within R of its
-    // centre; a plane's votes near any cell are a small share of the plane points there.
-    std::size_t near = 0;
-    const VoxelKey sk = voxel_key(seed, 1.0 / cell);
-    point_grid.around(sk, reach, [&](std::uint32_t o) {
-      const VoxelKey& k = point_grid.keys[o];
-      const Eigen::Vector3d mid((k.x + 0.5) * cell, (k.y + 0.5) * cell, (k.z + 0.5) * cell);
-      if ((mid - seed).squaredNorm() <= reach2) near += point_grid.size_of(o);
-    });
-    if (near == 0 || static_cast<double>(block[c]) < options.min_vote_ratio * static_cast<double>(near)) continue;
-    candidates.push_back({c, block[c], seed});
-  }
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const Candidate& a, const Candidate& b) { return a.votes > b.votes; });
-  if (candidates.size() > options.max_candidates) candidates.resize(options.max_candidates);
+  const std::vector<Candidate> candidates = find_candidates(vote_grid, point_grid, votes, R, cell, options);
   result.candidates = candidates.size();
 
   // 2 + 3. RANSAC and least squares per candidate, in parallel; each candidate owns its engine.
@@ -297,97 +503,11 @@ SphereDetectionResult detect_spheres(const io::PointCloud& cloud, const SphereDe
   std::vector<Verdict> verdicts(candidates.size(), Verdict::TooFewPoints);
   SphereFitOptions free_radius = options.fit;
   free_radius.estimate_radius = true;
-  const double band = options.fit.inlier_band_m;
-#pragma omp parallel num_threads(options.threads)
-  {
-    std::vector<std::size_t> hood;
-    std::vector<std::uint32_t> voters;
-#pragma omp for schedule(dynamic, 4)
-    for (std::ptrdiff_t j = 0; j < static_cast<std::ptrdiff_t>(candidates.size()); ++j) {
-      const Candidate& cand = candidates[static_cast<std::size_t>(j)];
-      point_grid.within(pts, cand.seed, std::max(R + 2.0 * cell + band, 1.5 * R + cell), hood);  // + the front shell
-      voters.clear();
-      vote_grid.around(vote_grid.keys[cand.cell], 1, [&](std::uint32_t o) {
-        for (std::uint32_t k = vote_grid.start[o]; k < vote_grid.start[o + 1]; ++k) voters.push_back(vote_grid.items[k]);
-      });
-      auto score = [&](const Eigen::Vector3d& centre) {
-        std::size_t s = 0;
-        for (const std::size_t i : hood) s += std::abs((pts[i] - centre).norm() - R) <= band;
-        return s;
-      };
-      Eigen::Vector3d best = cand.seed;
-      std::size_t best_score = score(best);
-      std::mt19937_64 rng(mix_seed(options.seed, static_cast<std::uint64_t>(j)));
-      std::uniform_int_distribution<std::size_t> pick(0, voters.size() - 1);
-      for (int it = 0; it < options.ransac_iterations && voters.size() >= 2; ++it) {
-        const std::size_t a = voters[pick(rng)], b = voters[pick(rng)];
-        if (a == b) continue;
-        Eigen::Vector3d centre;
-        double radius = 0.0, gap = 0.0;
-        if (!sphere_from_two_normals(pts[a], normals[a], pts[b], normals[b], centre, radius, gap)) continue;
-        if (std::abs(radius - R) > options.ransac_radius_tolerance_m || gap > options.ransac_radius_tolerance_m) continue;
-        const std::size_t s = score(centre);
-        if (s > best_score) best_score = s, best = centre;
-      }
-      SphereFit fit = fit_sphere(pts, hood, best, options.fit);
-      Verdict v = Verdict::Accepted;
-      if (fit.inliers.size() < options.min_points) {
-        v = Verdict::TooFewPoints;
-      } else if (!fit.converged) {
-        v = Verdict::NotConverged;
-      } else {
-        // Radius misfit: the free-radius estimate on the same neighbourhood must agree with R.
-        const SphereFit loose = options.fit.estimate_radius ? fit : fit_sphere(pts, hood, fit.centre, free_radius);
-        const double tol = options.max_radius_misfit_m;
-        if (!loose.converged || std::abs(loose.radius_m - R) > tol || loose.radius_sigma_m > 0.5 * tol) {
-          v = Verdict::RadiusMisfit;
-        } else if (fit.rms_m > options.max_rms_m) {
-          v = Verdict::Rms;
-        } else if (fit.coverage < options.min_coverage) {
-          v = Verdict::Coverage;
-        } else {
-          const Eigen::Vector3d w = options.viewpoint - origin - fit.centre;
-          std::size_t front = 0;
-          for (const std::size_t i : hood) {
-            const Eigen::Vector3d d = pts[i] - fit.centre;
-            const double dist = d.norm();
-            front += dist > R + band && dist < 1.5 * R && d.dot(w) > 0.0;
-          }
-          if (static_cast<double>(front) > options.max_front_shell_ratio * static_cast<double>(fit.inliers.size()))
-            v = Verdict::Surroundings;
-        }
-      }
-      verdicts[static_cast<std::size_t>(j)] = v;
-      fits[static_cast<std::size_t>(j)] = std::move(fit);
-    }
-  }
+  const SphereSearch search{pts, normals, vote_grid, point_grid, options, origin, R, cell, options.fit.inlier_band_m,
+                            free_radius};
+  fit_candidates(search, candidates, fits, verdicts);
 
-  // Serial tally and duplicate removal: strongest first (inlier count, then candidate order).
-  std::vector<std::size_t> order;
-  for (std::size_t j = 0; j < candidates.size(); ++j) {
-    switch (verdicts[j]) {
-      case Verdict::Accepted: order.push_back(j); break;
-      case Verdict::TooFewPoints: ++result.rejected.too_few_points; break;
-      case Verdict::NotConverged: ++result.rejected.not_converged; break;
-      case Verdict::RadiusMisfit: ++result.rejected.radius_misfit; break;
-      case Verdict::Rms: ++result.rejected.rms; break;
-      case Verdict::Coverage: ++result.rejected.coverage; break;
-      case Verdict::Surroundings: ++result.rejected.surroundings; break;
-    }
-  }
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return fits[a].inliers.size() > fits[b].inliers.size(); });
-  for (const std::size_t j : order) {
-    const bool duplicate = std::any_of(result.spheres.begin(), result.spheres.end(), [&](const SphereFit& s) {
-      return (s.centre - origin - fits[j].centre).norm() < R;
-    });
-    if (duplicate) {
-      ++result.rejected.duplicate;
-      continue;
-    }
-    fits[j].centre += origin;
-    result.spheres.push_back(std::move(fits[j]));
-  }
+  tally_and_keep_distinct(verdicts, fits, origin, R, result);
   result.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

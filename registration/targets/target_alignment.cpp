@@ -281,13 +281,20 @@ double check_target_cost_jacobian(const TargetPair& pair, const Eigen::Vector3d&
   return results.maximum_relative_error;
 }
 
-TargetAlignmentResult align_targets(const std::vector<TargetPair>& pairs, const TargetAlignmentOptions& options) {
-  validate_as("TargetAlignmentOptions", options);
+namespace {
+
+/// Throws on the first pair whose centres or covariances cannot be used.
+void check_pairs(const std::vector<TargetPair>& pairs) {
   for (const auto& p : pairs) {
     check_observation(p.source, "source");
     check_observation(p.target, "target");
   }
-  const int u = options.estimate_scale ? 7 : 6;
+}
+
+/// The result before the first round: a residual entry per pair (ids only), zero covariances of
+/// the u unknowns and the critical |w|.
+TargetAlignmentResult initial_result(const std::vector<TargetPair>& pairs, const TargetAlignmentOptions& options,
+                                     int u) {
   TargetAlignmentResult res;
   res.residuals.resize(pairs.size());
   for (std::size_t i = 0; i < pairs.size(); ++i) {
@@ -297,6 +304,182 @@ TargetAlignmentResult align_targets(const std::vector<TargetPair>& pairs, const 
   res.covariance = Eigen::MatrixXd::Zero(u, u);
   res.covariance_a_posteriori = Eigen::MatrixXd::Zero(u, u);
   res.w_critical = options.alpha_w > 0.0 ? normal_quantile(1.0 - options.alpha_w / 2.0) : 0.0;
+  return res;
+}
+
+/// One round's estimate: the start (closed form, or while `robust` the best leave-one-out one),
+/// adjusted by weighted least squares (with a Cauchy loss while `robust`). False, with the
+/// result's message set, when either fails.
+bool estimate_round(const std::vector<TargetPair>& pairs, const std::vector<std::size_t>& active, const Reduced& r,
+                    const TargetAlignmentOptions& options, bool robust, TargetAlignmentResult& res, Estimate& e) {
+  e = robust ? robust_start(pairs, active, r, options.estimate_scale, res.w_critical)
+             : closed_form(r, options.estimate_scale);
+  if (!e.usable) {
+    res.valid = false;
+    res.message = "closed-form fit failed (no positive weight)";
+    return false;
+  }
+  e = adjust(pairs, r, e, options, robust ? res.w_critical : 0.0);
+  res.solver_iterations += e.iterations;
+  if (!e.usable) {
+    res.valid = false;
+    res.message = e.message;
+    return false;
+  }
+  return true;
+}
+
+/// The adjustment linearised at the solution, for every pair: weight P_i = Sigma_f,i^-1, design
+/// matrix A_i and misclosure v_i; the normal matrix N sums the active pairs only.
+struct Linearisation {
+  std::vector<Eigen::Matrix3d> P;
+  std::vector<Eigen::MatrixXd> A;
+  std::vector<Eigen::Vector3d> v;
+  Eigen::MatrixXd N;
+};
+
+Linearisation linearise(const std::vector<TargetPair>& pairs, const std::vector<std::size_t>& active,
+                        const Reduced& r, const Estimate& e, bool with_scale, int u) {
+  Linearisation L;
+  L.P.resize(pairs.size());
+  L.A.resize(pairs.size());
+  L.v.resize(pairs.size());
+  L.N = Eigen::MatrixXd::Zero(u, u);
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    L.P[i] = misclosure_covariance(pairs[i], e.R, e.s).inverse();
+    L.v[i] = target_misclosure(e.R, e.t, e.s, pairs[i].source.centre - r.a0, pairs[i].target.centre - r.b0,
+                               with_scale, &L.A[i]);
+  }
+  for (std::size_t i : active) L.N += L.A[i].transpose() * L.P[i] * L.A[i];
+  return L;
+}
+
+/// Smallest over largest eigenvalue of N made unit-free: rotation and scale columns act through
+/// lever arms of the target spread, so they are scaled by it before comparing eigenvalues.
+double unit_free_eigenvalue_ratio(const Eigen::MatrixXd& N, double spread, bool with_scale, int u) {
+  Eigen::VectorXd D = Eigen::VectorXd::Ones(u);
+  D.head<3>().setConstant(1.0 / spread);
+  if (with_scale) D(6) = 1.0 / spread;
+  const Eigen::MatrixXd Ns = D.asDiagonal() * N * D.asDiagonal();
+  const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Ns).eigenvalues();
+  return ev.maxCoeff() > 0.0 ? ev.minCoeff() / ev.maxCoeff() : 0.0;
+}
+
+/// Every pair's residual, its standard deviations, w-tests and redundancy numbers, and v^T P v
+/// over the active (used) pairs.
+void test_residuals(const Linearisation& L, const Eigen::MatrixXd& Qxx, const std::vector<std::size_t>& active,
+                    TargetAlignmentResult& res) {
+  std::vector<char> used(L.v.size(), 0);
+  for (std::size_t i : active) used[i] = 1;
+  res.vtpv = 0.0;
+  for (std::size_t i = 0; i < L.v.size(); ++i) {
+    TargetResidual& tr = res.residuals[i];
+    const Eigen::Matrix3d& P = L.P[i];
+    const Eigen::Vector3d& v = L.v[i];
+    tr.used = used[i];
+    tr.residual = v;
+    const Eigen::Matrix3d AQA = L.A[i] * Qxx * L.A[i].transpose();
+    const Eigen::Matrix3d Qll = P.inverse();
+    // Used: Q_vv = Q_ll - A Q_xx A^T. Excluded: v is a prediction error, Q = Q_ll + A Q_xx A^T.
+    const Eigen::Matrix3d Q = used[i] ? Eigen::Matrix3d(Qll - AQA) : Eigen::Matrix3d(Qll + AQA);
+    const Eigen::Matrix3d QP = Q * P;
+    for (int k = 0; k < 3; ++k) {
+      const double q = std::max(Q(k, k), 0.0);
+      tr.sigma[k] = std::sqrt(q);
+      // A residual with (almost) no redundancy cannot be tested: sigma_v -> 0, w undefined.
+      tr.w[k] = q > 1e-12 * Qll(k, k) ? v[k] / tr.sigma[k] : 0.0;
+      tr.redundancy[k] = used[i] ? QP(k, k) : 0.0;
+    }
+    if (used[i]) res.vtpv += v.dot(P * v);
+  }
+}
+
+/// sigma0, the a priori and a posteriori covariances, and the two-sided chi-square test of v^T P v.
+void global_test(const Eigen::MatrixXd& Qxx, double alpha_global, TargetAlignmentResult& res) {
+  res.sigma0 = res.redundancy > 0 ? std::sqrt(res.vtpv / res.redundancy) : 0.0;
+  res.covariance = Qxx;
+  res.covariance_a_posteriori = res.sigma0 * res.sigma0 * Qxx;
+  if (res.redundancy > 0) {
+    res.global_lower = chi_square_quantile(alpha_global / 2.0, res.redundancy);
+    res.global_upper = chi_square_quantile(1.0 - alpha_global / 2.0, res.redundancy);
+    res.global_test_passed = res.vtpv >= res.global_lower && res.vtpv <= res.global_upper;
+  } else {
+    res.global_lower = res.global_upper = 0.0;
+    res.global_test_passed = false;
+  }
+}
+
+/// The estimate in the input coordinates: b = s R a + t + b0 - s R a0.
+void set_transformation(const Estimate& e, const Reduced& r, TargetAlignmentResult& res) {
+  res.origin = r.b0;
+  res.scale = e.s;
+  res.T_target_source.setIdentity();
+  res.T_target_source.linear() = e.R;
+  res.T_target_source.translation() = e.t + r.b0 - e.s * e.R * r.a0;
+}
+
+/// The largest |w| among the used targets, with its pair and axis.
+struct LargestW {
+  std::size_t pair;
+  int axis;
+  double abs_w;
+};
+
+LargestW largest_w(const TargetAlignmentResult& res, const std::vector<std::size_t>& active) {
+  std::size_t worst = active.front();
+  int axis = 0;
+  double wmax = -1.0;
+  for (std::size_t i : active) {
+    for (int k = 0; k < 3; ++k) {
+      if (std::abs(res.residuals[i].w[k]) > wmax) {
+        wmax = std::abs(res.residuals[i].w[k]);
+        worst = i;
+        axis = k;
+      }
+    }
+  }
+  return {worst, axis, wmax};
+}
+
+/// The record of excluding the target of the largest |w| in `round`, with the reason in words.
+ExcludedTarget exclusion(const std::vector<TargetPair>& pairs, const TargetAlignmentResult& res,
+                         const LargestW& largest, int round, double alpha_w) {
+  const std::size_t worst = largest.pair;
+  const int axis = largest.axis;
+  ExcludedTarget x;
+  x.source_id = pairs[worst].source.id;
+  x.target_id = pairs[worst].target.id;
+  x.round = round;
+  x.axis = axis;
+  x.w = res.residuals[worst].w[axis];
+  x.critical = res.w_critical;
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "target %d (source id %d): largest standardised residual |w| = %.2f (%s, v = %.4f m, sigma_v = %.4f m) "
+                "> %.2f (alpha %g) in round %d",
+                x.target_id, x.source_id, std::abs(x.w), kAxis[axis], res.residuals[worst].residual[axis],
+                res.residuals[worst].sigma[axis], x.critical, alpha_w, round);
+  x.reason = buf;
+  return x;
+}
+
+/// The closing message: targets used and excluded, sigma0 and the global test.
+std::string summary_message(const TargetAlignmentResult& res, std::size_t num_pairs) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%zu of %zu targets used, %zu excluded; sigma0 %.3f (redundancy %d), global test %s%s",
+                res.num_used, num_pairs, res.excluded.size(), res.sigma0, res.redundancy,
+                res.redundancy > 0 ? (res.global_test_passed ? "passed" : "failed") : "not testable",
+                res.outliers_remaining ? "; outliers remain (too few targets to exclude more)" : "");
+  return buf;
+}
+
+}  // namespace
+
+TargetAlignmentResult align_targets(const std::vector<TargetPair>& pairs, const TargetAlignmentOptions& options) {
+  validate_as("TargetAlignmentOptions", options);
+  check_pairs(pairs);
+  const int u = options.estimate_scale ? 7 : 6;
+  TargetAlignmentResult res = initial_result(pairs, options, u);
   if (pairs.size() < 3) {
     res.message = std::to_string(pairs.size()) + " target pairs, at least 3 needed";
     return res;
@@ -315,139 +498,47 @@ TargetAlignmentResult align_targets(const std::vector<TargetPair>& pairs, const 
   for (int round = 0;; ++round) {
     res.rounds = round + 1;
     const Reduced r = reduce(pairs, active);
-    Estimate e = robust ? robust_start(pairs, active, r, options.estimate_scale, res.w_critical)
-                        : closed_form(r, options.estimate_scale);
-    if (!e.usable) {
-      res.valid = false;
-      res.message = "closed-form fit failed (no positive weight)";
-      return res;
-    }
-    e = adjust(pairs, r, e, options, robust ? res.w_critical : 0.0);
-    res.solver_iterations += e.iterations;
-    if (!e.usable) {
-      res.valid = false;
-      res.message = e.message;
-      return res;
-    }
+    Estimate e;
+    if (!estimate_round(pairs, active, r, options, robust, res, e)) return res;
 
     // Normal matrix N = sum A_i^T P_i A_i at the solution, P_i = Sigma_f,i^-1.
-    std::vector<Eigen::Matrix3d> P(pairs.size());
-    std::vector<Eigen::MatrixXd> A(pairs.size());
-    std::vector<Eigen::Vector3d> v(pairs.size());
-    Eigen::MatrixXd N = Eigen::MatrixXd::Zero(u, u);
-    for (std::size_t i = 0; i < pairs.size(); ++i) {
-      P[i] = misclosure_covariance(pairs[i], e.R, e.s).inverse();
-      v[i] = target_misclosure(e.R, e.t, e.s, pairs[i].source.centre - r.a0, pairs[i].target.centre - r.b0,
-                               options.estimate_scale, &A[i]);
-    }
-    for (std::size_t i : active) N += A[i].transpose() * P[i] * A[i];
-    // Degeneracy on a unit-free N: rotation and scale columns act through lever arms of the
-    // target spread, so they are scaled by it before comparing eigenvalues.
-    Eigen::VectorXd D = Eigen::VectorXd::Ones(u);
-    D.head<3>().setConstant(1.0 / r.spread);
-    if (options.estimate_scale) D(6) = 1.0 / r.spread;
-    const Eigen::MatrixXd Ns = D.asDiagonal() * N * D.asDiagonal();
-    const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Ns).eigenvalues();
-    res.min_eigenvalue_ratio = ev.maxCoeff() > 0.0 ? ev.minCoeff() / ev.maxCoeff() : 0.0;
+    const Linearisation L = linearise(pairs, active, r, e, options.estimate_scale, u);
+    res.min_eigenvalue_ratio = unit_free_eigenvalue_ratio(L.N, r.spread, options.estimate_scale, u);
     if (!(res.min_eigenvalue_ratio > 1e-9)) {
       res.valid = false;
       res.message = "degenerate target geometry (collinear or coincident targets): eigenvalue ratio " +
                     std::to_string(res.min_eigenvalue_ratio);
       return res;
     }
-    const Eigen::MatrixXd Qxx = N.inverse();
+    const Eigen::MatrixXd Qxx = L.N.inverse();
 
     res.num_used = active.size();
     res.redundancy = 3 * static_cast<int>(active.size()) - u;
-    std::vector<char> used(pairs.size(), 0);
-    for (std::size_t i : active) used[i] = 1;
-    res.vtpv = 0.0;
-    for (std::size_t i = 0; i < pairs.size(); ++i) {
-      TargetResidual& tr = res.residuals[i];
-      tr.used = used[i];
-      tr.residual = v[i];
-      const Eigen::Matrix3d AQA = A[i] * Qxx * A[i].transpose();
-      const Eigen::Matrix3d Qll = P[i].inverse();
-      // Used: Q_vv = Q_ll - A Q_xx A^T. Excluded: v is a prediction error, Q = Q_ll + A Q_xx A^T.
-      const Eigen::Matrix3d Q = used[i] ? Eigen::Matrix3d(Qll - AQA) : Eigen::Matrix3d(Qll + AQA);
-      const Eigen::Matrix3d QP = Q * P[i];
-      for (int k = 0; k < 3; ++k) {
-        const double q = std::max(Q(k, k), 0.0);
-        tr.sigma[k] = std::sqrt(q);
-        // A residual with (almost) no redundancy cannot be tested: sigma_v -> 0, w undefined.
-        tr.w[k] = q > 1e-12 * Qll(k, k) ? v[i][k] / tr.sigma[k] : 0.0;
-        tr.redundancy[k] = used[i] ? QP(k, k) : 0.0;
-      }
-      if (used[i]) res.vtpv += v[i].dot(P[i] * v[i]);
-    }
-    res.sigma0 = res.redundancy > 0 ? std::sqrt(res.vtpv / res.redundancy) : 0.0;
-    res.covariance = Qxx;
-    res.covariance_a_posteriori = res.sigma0 * res.sigma0 * Qxx;
-    if (res.redundancy > 0) {
-      res.global_lower = chi_square_quantile(options.alpha_global / 2.0, res.redundancy);
-      res.global_upper = chi_square_quantile(1.0 - options.alpha_global / 2.0, res.redundancy);
-      res.global_test_passed = res.vtpv >= res.global_lower && res.vtpv <= res.global_upper;
-    } else {
-      res.global_lower = res.global_upper = 0.0;
-      res.global_test_passed = false;
-    }
-    res.origin = r.b0;
-    res.scale = e.s;
-    res.T_target_source.setIdentity();
-    res.T_target_source.linear() = e.R;
-    res.T_target_source.translation() = e.t + r.b0 - e.s * e.R * r.a0;
+    test_residuals(L, Qxx, active, res);
+    global_test(Qxx, options.alpha_global, res);
+    set_transformation(e, r, res);
     res.valid = true;
 
     // Iterated data snooping (Baarda 1968): the largest |w| among the used targets.
     res.outliers_remaining = false;
     if (options.alpha_w <= 0.0 || res.redundancy <= 0) break;
-    std::size_t worst = active.front();
-    int axis = 0;
-    double wmax = -1.0;
-    for (std::size_t i : active) {
-      for (int k = 0; k < 3; ++k) {
-        if (std::abs(res.residuals[i].w[k]) > wmax) {
-          wmax = std::abs(res.residuals[i].w[k]);
-          worst = i;
-          axis = k;
-        }
-      }
-    }
+    const LargestW worst = largest_w(res, active);
     const bool may_exclude =
         static_cast<int>(active.size()) - 1 >= options.min_targets &&
         (options.max_excluded < 0 || static_cast<int>(res.excluded.size()) < options.max_excluded);
-    if (wmax <= res.w_critical || !may_exclude) {
+    if (worst.abs_w <= res.w_critical || !may_exclude) {
       if (robust) {  // the same active set once more, by plain least squares
         robust = false;
         continue;
       }
-      res.outliers_remaining = wmax > res.w_critical;
+      res.outliers_remaining = worst.abs_w > res.w_critical;
       break;
     }
-    ExcludedTarget x;
-    x.source_id = pairs[worst].source.id;
-    x.target_id = pairs[worst].target.id;
-    x.round = round;
-    x.axis = axis;
-    x.w = res.residuals[worst].w[axis];
-    x.critical = res.w_critical;
-    char buf[256];
-    std::snprintf(buf, sizeof buf,
-                  "target %d (source id %d): largest standardised residual |w| = %.2f (%s, v = %.4f m, sigma_v = %.4f m) "
-                  "> %.2f (alpha %g) in round %d",
-                  x.target_id, x.source_id, std::abs(x.w), kAxis[axis], res.residuals[worst].residual[axis],
-                  res.residuals[worst].sigma[axis], x.critical, options.alpha_w, round);
-    x.reason = buf;
-    res.excluded.push_back(x);
-    active.erase(std::find(active.begin(), active.end(), worst));
+    res.excluded.push_back(exclusion(pairs, res, worst, round, options.alpha_w));
+    active.erase(std::find(active.begin(), active.end(), worst.pair));
   }
 
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "%zu of %zu targets used, %zu excluded; sigma0 %.3f (redundancy %d), global test %s%s",
-                res.num_used, pairs.size(), res.excluded.size(), res.sigma0, res.redundancy,
-                res.redundancy > 0 ? (res.global_test_passed ? "passed" : "failed") : "not testable",
-                res.outliers_remaining ? "; outliers remain (too few targets to exclude more)" : "");
-  res.message = buf;
+  res.message = summary_message(res, pairs.size());
   return res;
 }
 

@@ -1,6 +1,6 @@
 # The house rule of docs/design.md, checked: a source file of one room (folder) may include
-# headers of its own room and of rooms on lower layers only, and trajectory/ and registration/
-# never include each other (they meet in pipeline/). The layers are read from the table between
+# headers of its own room and of rooms on lower layers only, trajectory/ and registration/ never
+# include each other (they meet in pipeline/), and apps/ includes pipeline/ and io/ only. The layers are read from the table between
 # the `layers:` markers of docs/design.md, so the picture there and this check cannot drift apart.
 #   cmake -DROOT=<repository> -P check_layout.cmake
 if(NOT ROOT)
@@ -69,6 +69,9 @@ foreach(top IN LISTS product_dirs)
       endif()
       if((from MATCHES "^trajectory" AND to MATCHES "^registration") OR (from MATCHES "^registration" AND to MATCHES "^trajectory"))
         set(bad "trajectory and registration meet only in pipeline")
+      endif()
+      if(from STREQUAL "apps" AND NOT (to MATCHES "^pipeline" OR to STREQUAL "io"))
+        set(bad "a command includes pipeline/ and io/ headers only")
       endif()
       if(bad)
         message(SEND_ERROR "${file} includes ${header}: ${from} -> ${to}, ${bad}")
