@@ -493,9 +493,12 @@ void LasWriteOptions::validate() const {
   }
 }
 
-void write_las(const std::string& path, const PointCloud& cloud, const LasWriteOptions& options) {
-  options.validate();
-  cloud.check_consistent(path);
+namespace {
+
+/// The header of a new file: version, point format (the smallest that holds the cloud's
+/// attributes unless one is asked for), identification and the WKT VLR; scale and offset are
+/// set later from the coordinates.
+LasHeader new_las_header(const PointCloud& cloud, const LasWriteOptions& options) {
   LasHeader h;
   h.version_minor = static_cast<std::uint8_t>(options.version_minor);
   int format = options.point_format;
@@ -512,11 +515,13 @@ void write_las(const std::string& path, const PointCloud& cloud, const LasWriteO
     h.global_encoding |= kLasWkt;
     h.vlrs.push_back(make_las_wkt_vlr(options.wkt));
   }
+  return h;
+}
 
-  // Scale = resolution; offset = the minimum rounded down to a round value (a multiple of 1 km,
-  // else 1 m, else 1000 resolutions) as far as int32 can still span the range from there, and
-  // the rounded mid-range only if even that fails (§2.4: x = raw · scale + offset).
-  std::array<double, 3> lo{0, 0, 0}, hi{0, 0, 0};
+/// Per-axis minimum and maximum of the cloud's coordinates (zero for an empty cloud); refuses a
+/// non-finite coordinate.
+void coordinate_bounds(const std::string& path, const PointCloud& cloud, std::array<double, 3>& lo,
+                       std::array<double, 3>& hi) {
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const Eigen::Vector3d& q = cloud.points[i];
     if (!q.allFinite()) throw InputError(path, "point " + std::to_string(i), "non-finite coordinate cannot be stored in LAS");
@@ -525,7 +530,13 @@ void write_las(const std::string& path, const PointCloud& cloud, const LasWriteO
       hi[a] = i == 0 ? q[a] : std::max(hi[a], q[a]);
     }
   }
-  const double r = options.resolution;
+}
+
+/// Scale = resolution r; offset = the minimum rounded down to a round value (a multiple of 1 km,
+/// else 1 m, else 1000 resolutions) as far as int32 can still span the range from there, and
+/// the rounded mid-range only if even that fails (§2.4: x = raw · scale + offset).
+void set_scale_and_offset(LasHeader& h, const std::string& path, const std::array<double, 3>& lo,
+                          const std::array<double, 3>& hi, double r) {
   const char* axis = "xyz";
   const auto fits = [r](double lo_v, double hi_v, double off) {
     return (hi_v - off) / r <= INT32_MAX - 1.0 && (lo_v - off) / r >= INT32_MIN + 1.0;
@@ -550,32 +561,47 @@ void write_las(const std::string& path, const PointCloud& cloud, const LasWriteO
     h.scale[a] = r;
     h.offset[a] = off;
   }
+}
+
+/// Point i of the cloud as a single-return LAS record at resolution r (GPS time and colour only
+/// where the format has them).
+void encode_record(const PointCloud& cloud, std::size_t i, const LasHeader& h, double r, bool gps, bool rgb,
+                   LasPoint& p) {
+  p.x = static_cast<std::int32_t>(std::llround((cloud.points[i].x() - h.offset[0]) / r));
+  p.y = static_cast<std::int32_t>(std::llround((cloud.points[i].y() - h.offset[1]) / r));
+  p.z = static_cast<std::int32_t>(std::llround((cloud.points[i].z() - h.offset[2]) / r));
+  if (cloud.has_intensity()) {
+    const float v = cloud.intensity[i];
+    p.intensity = static_cast<std::uint16_t>(std::isfinite(v) ? std::clamp(std::lround(v), 0L, 65535L) : 0L);
+  }
+  p.return_number = 1;
+  p.number_of_returns = 1;
+  if (gps && cloud.has_time()) p.gps_time = cloud.time[i];
+  if (rgb && cloud.has_rgb()) {
+    p.red = static_cast<std::uint16_t>(cloud.rgb[i][0] * 257);
+    p.green = static_cast<std::uint16_t>(cloud.rgb[i][1] * 257);
+    p.blue = static_cast<std::uint16_t>(cloud.rgb[i][2] * 257);
+  }
+}
+
+}  // namespace
+
+void write_las(const std::string& path, const PointCloud& cloud, const LasWriteOptions& options) {
+  options.validate();
+  cloud.check_consistent(path);
+  LasHeader h = new_las_header(cloud, options);
+  std::array<double, 3> lo{0, 0, 0}, hi{0, 0, 0};
+  coordinate_bounds(path, cloud, lo, hi);
+  const double r = options.resolution;
+  set_scale_and_offset(h, path, lo, hi, r);
 
   LasWriter writer(path, h);
   LasPoints chunk;
-  const bool gps = las_format_has_gps_time(format), rgb = las_format_has_rgb(format);
+  const bool gps = las_format_has_gps_time(h.point_format), rgb = las_format_has_rgb(h.point_format);
   for (std::size_t begin = 0; begin < cloud.size(); begin += kChunk) {
     const std::size_t n = std::min(kChunk, cloud.size() - begin);
     chunk.records.assign(n, LasPoint{});
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t i = begin + k;
-      LasPoint& p = chunk.records[k];
-      p.x = static_cast<std::int32_t>(std::llround((cloud.points[i].x() - h.offset[0]) / r));
-      p.y = static_cast<std::int32_t>(std::llround((cloud.points[i].y() - h.offset[1]) / r));
-      p.z = static_cast<std::int32_t>(std::llround((cloud.points[i].z() - h.offset[2]) / r));
-      if (cloud.has_intensity()) {
-        const float v = cloud.intensity[i];
-        p.intensity = static_cast<std::uint16_t>(std::isfinite(v) ? std::clamp(std::lround(v), 0L, 65535L) : 0L);
-      }
-      p.return_number = 1;
-      p.number_of_returns = 1;
-      if (gps && cloud.has_time()) p.gps_time = cloud.time[i];
-      if (rgb && cloud.has_rgb()) {
-        p.red = static_cast<std::uint16_t>(cloud.rgb[i][0] * 257);
-        p.green = static_cast<std::uint16_t>(cloud.rgb[i][1] * 257);
-        p.blue = static_cast<std::uint16_t>(cloud.rgb[i][2] * 257);
-      }
-    }
+    for (std::size_t k = 0; k < n; ++k) encode_record(cloud, begin + k, h, r, gps, rgb, chunk.records[k]);
     writer.write(chunk);
   }
   writer.close();

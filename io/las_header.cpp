@@ -106,14 +106,12 @@ bool las_format_allowed(int format, int version_minor) {
   return format <= 10 && version_minor >= 4;
 }
 
-LasHeader parse_las_header(std::string_view b, std::uint64_t file_size, const std::string& name) {
-  if (b.size() < 227) {
-    throw InputError(name, "", "file is " + std::to_string(b.size()) +
-                                   " bytes, smaller than the 227-byte LAS public header block (§2.4)");
-  }
-  if (b.substr(0, 4) != "LASF") {
-    bad_field(name, "file signature", "'" + std::string(b.substr(0, 4)) + "'", "is not 'LASF': not a LAS file");
-  }
+namespace {
+
+/// The fields of the 1.0 public header block (the first 227 bytes, which `b` must hold), and the
+/// version check (the size of the rest depends on it). The point data format is left to
+/// set_point_format.
+LasHeader read_public_header_fields(std::string_view b, const std::string& name) {
   LasHeader h;
   h.file_source_id = get<std::uint16_t>(b, 4);
   h.global_encoding = get<std::uint16_t>(b, 6);
@@ -130,7 +128,6 @@ LasHeader parse_las_header(std::string_view b, std::uint64_t file_size, const st
   h.header_size = get<std::uint16_t>(b, kHeaderSize);
   h.point_data_offset = get<std::uint32_t>(b, kPointOffset);
   h.vlr_count = get<std::uint32_t>(b, kVlrCount);
-  const std::uint8_t raw_format = static_cast<std::uint8_t>(b[kFormat]);
   h.point_record_length = get<std::uint16_t>(b, kRecordLength);
   h.legacy_point_count = get<std::uint32_t>(b, kLegacyCount);
   for (int r = 0; r < 5; ++r) h.legacy_points_by_return[r] = get<std::uint32_t>(b, kLegacyByReturn + 4 * r);
@@ -140,7 +137,12 @@ LasHeader parse_las_header(std::string_view b, std::uint64_t file_size, const st
     h.max[a] = get<double>(b, kBounds + 16 * a);
     h.min[a] = get<double>(b, kBounds + 16 * a + 8);
   }
+  return h;
+}
 
+/// Header size and point data offset against the version's header block, the bytes read and the
+/// file size.
+void check_header_extent(const LasHeader& h, std::size_t bytes_read, std::uint64_t file_size, const std::string& name) {
   const std::uint16_t min_header = las_header_size(h.version_minor);
   if (h.header_size < min_header) {
     bad_field(name, "header size", std::to_string(h.header_size),
@@ -150,8 +152,8 @@ LasHeader parse_las_header(std::string_view b, std::uint64_t file_size, const st
     bad_field(name, "header size", std::to_string(h.header_size),
               "is beyond the end of the file (" + std::to_string(file_size) + " bytes)");
   }
-  if (b.size() < min_header) {
-    throw InputError(name, "", "truncated public header block: " + std::to_string(b.size()) + " of " +
+  if (bytes_read < min_header) {
+    throw InputError(name, "", "truncated public header block: " + std::to_string(bytes_read) + " of " +
                                    std::to_string(min_header) + " bytes");
   }
   if (h.point_data_offset < h.header_size) {
@@ -162,6 +164,11 @@ LasHeader parse_las_header(std::string_view b, std::uint64_t file_size, const st
     bad_field(name, "point data offset", std::to_string(h.point_data_offset),
               "is beyond the end of the file (" + std::to_string(file_size) + " bytes)");
   }
+}
+
+/// Sets the point data format from its raw byte, refusing LAZ, unknown formats, formats the
+/// version does not have and records shorter than the format's minimum.
+void set_point_format(LasHeader& h, std::uint8_t raw_format, const std::string& name) {
   // Bits 7 and 6 of the format byte mark LASzip-compressed point data (LASzip spec; not in R15).
   if (raw_format & 0xC0) laz_error(name, "point data format byte " + std::to_string(raw_format) + " has the compression bit set");
   h.point_format = raw_format;
@@ -177,6 +184,9 @@ LasHeader parse_las_header(std::string_view b, std::uint64_t file_size, const st
               "is smaller than the minimum " + std::to_string(min_length) + " for point data format " +
                   std::to_string(h.point_format));
   }
+}
+
+void check_scales_and_offsets(const LasHeader& h, const std::string& name) {
   const char* axis[3] = {"x", "y", "z"};
   for (int a = 0; a < 3; ++a) {
     if (!std::isfinite(h.scale[a]) || h.scale[a] == 0.0) {
@@ -184,7 +194,10 @@ LasHeader parse_las_header(std::string_view b, std::uint64_t file_size, const st
     }
     if (!std::isfinite(h.offset[a])) bad_field(name, std::string(axis[a]) + " offset", num(h.offset[a]), "must be finite");
   }
+}
 
+/// The point counts (the 64-bit ones of 1.4 where filled) and the 1.3/1.4 EVLR fields.
+void read_point_counts(LasHeader& h, std::string_view b) {
   h.point_count = h.legacy_point_count;
   for (int r = 0; r < 5; ++r) h.points_by_return[r] = h.legacy_points_by_return[r];
   if (h.version_minor >= 3) h.waveform_start = get<std::uint64_t>(b, kWaveform);
@@ -198,6 +211,24 @@ LasHeader parse_las_header(std::string_view b, std::uint64_t file_size, const st
       for (int r = 0; r < 15; ++r) h.points_by_return[r] = get<std::uint64_t>(b, kByReturn64 + 8 * r);
     }
   }
+}
+
+}  // namespace
+
+LasHeader parse_las_header(std::string_view b, std::uint64_t file_size, const std::string& name) {
+  if (b.size() < 227) {
+    throw InputError(name, "", "file is " + std::to_string(b.size()) +
+                                   " bytes, smaller than the 227-byte LAS public header block (§2.4)");
+  }
+  if (b.substr(0, 4) != "LASF") {
+    bad_field(name, "file signature", "'" + std::string(b.substr(0, 4)) + "'", "is not 'LASF': not a LAS file");
+  }
+  LasHeader h = read_public_header_fields(b, name);
+  const std::uint8_t raw_format = static_cast<std::uint8_t>(b[kFormat]);
+  check_header_extent(h, b.size(), file_size, name);
+  set_point_format(h, raw_format, name);
+  check_scales_and_offsets(h, name);
+  read_point_counts(h, b);
   return h;
 }
 

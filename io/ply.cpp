@@ -101,6 +101,91 @@ ScalarType require_type(const std::string& path, std::size_t line, std::string_v
   return *t;
 }
 
+PlyFormat parse_format_line(const std::string& path, std::size_t ln, std::string_view line,
+                            const std::vector<std::string_view>& tok) {
+  const std::string_view fmt = tok.size() == 3 && tok[2] == "1.0" ? tok[1] : std::string_view();
+  if (fmt == "ascii") return PlyFormat::Ascii;
+  if (fmt == "binary_little_endian") return PlyFormat::BinaryLittle;
+  if (fmt == "binary_big_endian") return PlyFormat::BinaryBig;
+  throw InputError(path, header_line(ln),
+                   "bad format line " + quoted(line) +
+                       ", expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
+}
+
+PlyElement parse_element_line(const std::string& path, std::size_t ln, std::string_view line,
+                              const std::vector<std::string_view>& tok) {
+  PlyElement e;
+  if (tok.size() != 3 || !parse_uint64(tok[2], e.count)) {
+    throw InputError(path, header_line(ln), "bad element line " + quoted(line) + ", expected 'element <name> <count>'");
+  }
+  e.name = std::string(tok[1]);
+  e.line = ln;
+  return e;
+}
+
+PlyProperty parse_property_line(const std::string& path, std::size_t ln, std::string_view line,
+                                const std::vector<std::string_view>& tok) {
+  PlyProperty p;
+  if (tok.size() == 5 && tok[1] == "list") {
+    p.is_list = true;
+    p.count_type = require_type(path, ln, tok[2]);
+    p.type = require_type(path, ln, tok[3]);
+    p.name = std::string(tok[4]);
+    if (is_floating(p.count_type)) {
+      throw InputError(path, header_line(ln), "list length type must be an integer type, found " + quoted(tok[2]));
+    }
+  } else if (tok.size() == 3 && tok[1] != "list") {
+    p.type = require_type(path, ln, tok[1]);
+    p.name = std::string(tok[2]);
+  } else {
+    throw InputError(path, header_line(ln),
+                     "bad property line " + quoted(line) +
+                         ", expected 'property <type> <name>' or 'property list <type> <type> <name>'");
+  }
+  return p;
+}
+
+/// Index of the vertex element; the elements up to it must describe their records (they are
+/// read or skipped before the points).
+std::size_t find_vertex_element(const std::string& path, const std::vector<PlyElement>& elements) {
+  std::size_t vertex = elements.size();
+  for (std::size_t k = 0; k < elements.size(); ++k) {
+    if (elements[k].name == "vertex") {
+      vertex = k;
+      break;
+    }
+  }
+  if (vertex == elements.size()) throw InputError(path, "header", "no 'element vertex': no points to read");
+  for (std::size_t k = 0; k <= vertex; ++k) {
+    const PlyElement& e = elements[k];
+    if (e.count > 0 && e.props.empty()) {
+      throw InputError(path, header_line(e.line), "element '" + e.name + "' has records but no properties");
+    }
+  }
+  return vertex;
+}
+
+/// Maps the vertex properties to cloud fields by name (the first property of each target wins);
+/// x, y and z are required.
+void assign_vertex_targets(const std::string& path, PlyElement& v) {
+  bool used[16] = {};
+  for (PlyProperty& p : v.props) {
+    FieldTarget t = p.is_list ? FieldTarget::Skip : field_target_from_name(p.name);
+    if (t == FieldTarget::PackedRgb && scalar_size(p.type) != 4) t = FieldTarget::Skip;
+    bool& seen = used[static_cast<std::size_t>(t)];
+    if (t != FieldTarget::Skip && !seen) {
+      p.target = t;
+      seen = true;
+    }
+  }
+  for (FieldTarget t : {FieldTarget::X, FieldTarget::Y, FieldTarget::Z}) {
+    if (!used[static_cast<std::size_t>(t)]) {
+      throw InputError(path, header_line(v.line),
+                       std::string("element vertex has no property '") + field_name(t) + "'; x, y and z are required");
+    }
+  }
+}
+
 PlyHeader parse_header(const std::string& path, std::string_view bytes) {
   PlyHeader h;
   LineReader lines(bytes);
@@ -118,47 +203,13 @@ PlyHeader parse_header(const std::string& path, std::string_view bytes) {
     const std::string_view kw = tok[0];
     if (kw == "comment" || kw == "obj_info") continue;
     if (kw == "format") {
-      const std::string_view fmt = tok.size() == 3 && tok[2] == "1.0" ? tok[1] : std::string_view();
-      if (fmt == "ascii") {
-        h.format = PlyFormat::Ascii;
-      } else if (fmt == "binary_little_endian") {
-        h.format = PlyFormat::BinaryLittle;
-      } else if (fmt == "binary_big_endian") {
-        h.format = PlyFormat::BinaryBig;
-      } else {
-        throw InputError(path, header_line(ln),
-                         "bad format line " + quoted(line) +
-                             ", expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
-      }
+      h.format = parse_format_line(path, ln, line, tok);
       have_format = true;
     } else if (kw == "element") {
-      PlyElement e;
-      if (tok.size() != 3 || !parse_uint64(tok[2], e.count)) {
-        throw InputError(path, header_line(ln), "bad element line " + quoted(line) + ", expected 'element <name> <count>'");
-      }
-      e.name = std::string(tok[1]);
-      e.line = ln;
-      h.elements.push_back(std::move(e));
+      h.elements.push_back(parse_element_line(path, ln, line, tok));
     } else if (kw == "property") {
       if (h.elements.empty()) throw InputError(path, header_line(ln), "property before any element line");
-      PlyProperty p;
-      if (tok.size() == 5 && tok[1] == "list") {
-        p.is_list = true;
-        p.count_type = require_type(path, ln, tok[2]);
-        p.type = require_type(path, ln, tok[3]);
-        p.name = std::string(tok[4]);
-        if (is_floating(p.count_type)) {
-          throw InputError(path, header_line(ln), "list length type must be an integer type, found " + quoted(tok[2]));
-        }
-      } else if (tok.size() == 3 && tok[1] != "list") {
-        p.type = require_type(path, ln, tok[1]);
-        p.name = std::string(tok[2]);
-      } else {
-        throw InputError(path, header_line(ln),
-                         "bad property line " + quoted(line) +
-                             ", expected 'property <type> <name>' or 'property list <type> <type> <name>'");
-      }
-      h.elements.back().props.push_back(std::move(p));
+      h.elements.back().props.push_back(parse_property_line(path, ln, line, tok));
     } else if (kw == "end_header") {
       ended = true;
       h.data_offset = lines.offset();
@@ -172,38 +223,8 @@ PlyHeader parse_header(const std::string& path, std::string_view bytes) {
   if (!ended) throw InputError(path, "header", "no end_header line: the header is cut short");
   if (!have_format) throw InputError(path, "header", "no format line");
 
-  h.vertex = h.elements.size();
-  for (std::size_t k = 0; k < h.elements.size(); ++k) {
-    if (h.elements[k].name == "vertex") {
-      h.vertex = k;
-      break;
-    }
-  }
-  if (h.vertex == h.elements.size()) throw InputError(path, "header", "no 'element vertex': no points to read");
-  for (std::size_t k = 0; k <= h.vertex; ++k) {
-    const PlyElement& e = h.elements[k];
-    if (e.count > 0 && e.props.empty()) {
-      throw InputError(path, header_line(e.line), "element '" + e.name + "' has records but no properties");
-    }
-  }
-
-  PlyElement& v = h.elements[h.vertex];
-  bool used[16] = {};  // first property of each target wins
-  for (PlyProperty& p : v.props) {
-    FieldTarget t = p.is_list ? FieldTarget::Skip : field_target_from_name(p.name);
-    if (t == FieldTarget::PackedRgb && scalar_size(p.type) != 4) t = FieldTarget::Skip;
-    bool& seen = used[static_cast<std::size_t>(t)];
-    if (t != FieldTarget::Skip && !seen) {
-      p.target = t;
-      seen = true;
-    }
-  }
-  for (FieldTarget t : {FieldTarget::X, FieldTarget::Y, FieldTarget::Z}) {
-    if (!used[static_cast<std::size_t>(t)]) {
-      throw InputError(path, header_line(v.line),
-                       std::string("element vertex has no property '") + field_name(t) + "'; x, y and z are required");
-    }
-  }
+  h.vertex = find_vertex_element(path, h.elements);
+  assign_vertex_targets(path, h.elements[h.vertex]);
   return h;
 }
 

@@ -220,29 +220,26 @@ struct Binding {
   std::string name;
 };
 
-}  // namespace
-
-SensorCsvData read_sensor_csv(const std::string& csv_path, const SensorCsvMap& map) {
-  map.validate();
-  const std::string bytes = read_file_bytes(csv_path, "a sensor CSV with a header row");
-  // Text CSV has no control bytes besides tab/CR/LF; one NUL or similar means a binary file,
-  // which would otherwise surface as a confusing "bad number" far into the file.
+/// Refuses a binary file: text CSV has no control bytes besides tab/CR/LF, and one NUL or similar
+/// would otherwise surface as a confusing "bad number" far into the file.
+void require_text(const std::string& csv_path, const std::string& bytes) {
   for (std::size_t i = 0; i < bytes.size(); ++i) {
     const auto c = static_cast<unsigned char>(bytes[i]);
     if (c < 0x20 && c != '\t' && c != '\n' && c != '\r') {
       throw InputError(csv_path, "byte " + std::to_string(i), "not a text CSV (control byte " + std::to_string(c) + ")");
     }
   }
+}
 
-  SensorCsvData out;
-  out.time_scale = map.time_scale;
+/// One output stream in `out` per mapped quantity, each bound to its column name and its factor
+/// to SI (the column index is found in the header).
+std::vector<Binding> bind_streams(const SensorCsvMap& map, SensorCsvData& out) {
   std::vector<Binding> bindings;
   auto add = [&](const std::string& name, const std::string& key, const std::string& column, const Unit* u, double extra,
                  bool increment, const char* si) {
     out.streams.push_back({name, si, {}, {}, 0});
     bindings.push_back({out.streams.size() - 1, 0, u ? u->to_si * extra : extra, increment, key, column});
   };
-  const double time_factor = find_unit(kTimeUnits, map.time.unit)->to_si;
   for (int i = 0; i < 3; ++i) {
     const SensorColumn& g = (i == 2 && map.yaw_rate.mapped()) ? map.yaw_rate : map.gyro[i];
     if (!g.mapped()) continue;
@@ -262,47 +259,48 @@ SensorCsvData read_sensor_csv(const std::string& csv_path, const SensorCsvMap& m
     const Unit* u = find_unit(kScalarUnits, s.col.unit);
     add(s.name, "scalars." + s.name, s.col.column, u, 1.0, false, u->si);
   }
+  return bindings;
+}
 
-  LineReader reader(bytes);
-  std::string_view line;
-  std::vector<std::string_view> fields;
-  std::size_t n_fields = 0;
+/// Finds every bound column (and the time column, whose index it returns) in the header row.
+std::size_t locate_columns(const std::string& csv_path, const std::string& where,
+                           const std::vector<std::string_view>& fields, const SensorCsvMap& map,
+                           std::vector<Binding>& bindings) {
+  std::map<std::string_view, std::size_t> index;
+  for (std::size_t c = 0; c < fields.size(); ++c) index.emplace(fields[c], c);
+  auto locate = [&](const std::string& col, const std::string& key) {
+    const auto it = index.find(col);
+    if (it == index.end())
+      throw InputError(csv_path, "header (" + where + ")", "missing column '" + col + "' (mapped as " + key + ")");
+    return it->second;
+  };
+  const std::size_t time_col = locate(map.time.column, "time");
+  for (Binding& b : bindings) b.column = locate(b.name, b.key);
+  return time_col;
+}
+
+/// The data rows after the header, each appended to the bound streams of `out`.
+struct RowParser {
+  const std::string& csv_path;
+  const SensorCsvMap& map;
+  const std::vector<Binding>& bindings;
+  SensorCsvData& out;
+  double time_factor;
   std::size_t time_col = 0;
-  bool have_header = false;
   bool have_prev = false;
   double prev_t = 0.0;
-  while (reader.next(line)) {
-    if (line.empty() || line.front() == '#') continue;
-    split_fields(line, fields);
-    const std::string where = "line " + std::to_string(reader.line_number());
-    if (!have_header) {
-      std::map<std::string_view, std::size_t> index;
-      for (std::size_t c = 0; c < fields.size(); ++c) index.emplace(fields[c], c);
-      auto locate = [&](const std::string& col, const std::string& key) {
-        const auto it = index.find(col);
-        if (it == index.end())
-          throw InputError(csv_path, "header (" + where + ")", "missing column '" + col + "' (mapped as " + key + ")");
-        return it->second;
-      };
-      time_col = locate(map.time.column, "time");
-      for (Binding& b : bindings) b.column = locate(b.name, b.key);
-      n_fields = fields.size();
-      have_header = true;
-      continue;
-    }
-    if (fields.size() < n_fields) {
-      const bool at_eof = reader.offset() >= bytes.size();
-      throw InputError(csv_path, where,
-                       std::string(at_eof ? "truncated last line: " : "short line: ") + std::to_string(fields.size()) +
-                           " of " + std::to_string(n_fields) + " fields");
-    }
-    auto number = [&](std::size_t col, const std::string& name) {
-      double v = 0.0;
-      if (!parse_double(fields[col], v) || std::isinf(v))
-        throw InputError(csv_path, where + ", column '" + name + "'", "expected a number, found " + quoted(fields[col]));
-      return v;
-    };
-    const double t = number(time_col, map.time.column) * time_factor;
+
+  double number(const std::vector<std::string_view>& fields, std::size_t col, const std::string& name,
+                const std::string& where) const {
+    double v = 0.0;
+    if (!parse_double(fields[col], v) || std::isinf(v))
+      throw InputError(csv_path, where + ", column '" + name + "'", "expected a number, found " + quoted(fields[col]));
+    return v;
+  }
+
+  /// The row's time, which must be a number and later than the previous row's.
+  double row_time(const std::vector<std::string_view>& fields, const std::string& where) const {
+    const double t = number(fields, time_col, map.time.column, where) * time_factor;
     if (std::isnan(t)) throw InputError(csv_path, where + ", column '" + map.time.column + "'", "time is NaN");
     if (have_prev && !(t > prev_t)) {
       std::string problem = "time not increasing (";
@@ -311,8 +309,13 @@ SensorCsvData read_sensor_csv(const std::string& csv_path, const SensorCsvMap& m
       append_number(problem, prev_t);
       throw InputError(csv_path, where, problem + " s): a stream must be monotonic");
     }
+    return t;
+  }
+
+  void parse(const std::vector<std::string_view>& fields, const std::string& where) {
+    const double t = row_time(fields, where);
     for (const Binding& b : bindings) {
-      double v = number(b.column, b.name);
+      double v = number(fields, b.column, b.name, where);
       SensorStream& s = out.streams[b.stream];
       if (std::isnan(v)) {
         ++s.nan_dropped;
@@ -329,6 +332,44 @@ SensorCsvData read_sensor_csv(const std::string& csv_path, const SensorCsvMap& m
     prev_t = t;
     have_prev = true;
     ++out.rows;
+  }
+};
+
+}  // namespace
+
+SensorCsvData read_sensor_csv(const std::string& csv_path, const SensorCsvMap& map) {
+  map.validate();
+  const std::string bytes = read_file_bytes(csv_path, "a sensor CSV with a header row");
+  require_text(csv_path, bytes);
+
+  SensorCsvData out;
+  out.time_scale = map.time_scale;
+  std::vector<Binding> bindings = bind_streams(map, out);
+  const double time_factor = find_unit(kTimeUnits, map.time.unit)->to_si;
+
+  LineReader reader(bytes);
+  std::string_view line;
+  std::vector<std::string_view> fields;
+  std::size_t n_fields = 0;
+  bool have_header = false;
+  RowParser rows{csv_path, map, bindings, out, time_factor};
+  while (reader.next(line)) {
+    if (line.empty() || line.front() == '#') continue;
+    split_fields(line, fields);
+    const std::string where = "line " + std::to_string(reader.line_number());
+    if (!have_header) {
+      rows.time_col = locate_columns(csv_path, where, fields, map, bindings);
+      n_fields = fields.size();
+      have_header = true;
+      continue;
+    }
+    if (fields.size() < n_fields) {
+      const bool at_eof = reader.offset() >= bytes.size();
+      throw InputError(csv_path, where,
+                       std::string(at_eof ? "truncated last line: " : "short line: ") + std::to_string(fields.size()) +
+                           " of " + std::to_string(n_fields) + " fields");
+    }
+    rows.parse(fields, where);
   }
   if (!have_header) throw InputError(csv_path, "", "no header row, expected a sensor CSV with a header row");
   if (out.rows == 0) throw InputError(csv_path, "", "header but no data rows");

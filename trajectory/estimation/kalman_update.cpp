@@ -63,10 +63,10 @@ Round test_round(const Eigen::MatrixXd& Qdd_all, const Eigen::VectorXd& d_all, c
   return r;
 }
 
-}  // namespace
-
-UpdateTest tested_update(Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<Eigen::MatrixXd> P, const Eigen::VectorXd& d,
-                         const Eigen::MatrixXd& H, const Eigen::MatrixXd& R, const TestLevels& levels) {
+/// Refuses mismatched sizes, non-finite values and test levels outside (0, 1).
+void require_valid_inputs(const Eigen::Ref<Eigen::VectorXd>& x, const Eigen::Ref<Eigen::MatrixXd>& P,
+                          const Eigen::VectorXd& d, const Eigen::MatrixXd& H, const Eigen::MatrixXd& R,
+                          const TestLevels& levels) {
   const Eigen::Index m = x.size(), n = d.size();
   if (n == 0) bad("no observations (innovation of size 0)");
   if (P.rows() != m || P.cols() != m) bad("P is " + dims(P.rows(), P.cols()) + ", expected " + dims(m, m));
@@ -78,17 +78,12 @@ UpdateTest tested_update(Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<Eigen::Matrix
   if (!(levels.alpha_global > 0.0 && levels.alpha_global < 1.0)) bad("levels.alpha_global must be in (0, 1)");
   if (!(levels.alpha_local > 0.0 && levels.alpha_local < 1.0)) bad("levels.alpha_local must be in (0, 1)");
   if (!(levels.power > 0.0 && levels.power < 1.0)) bad("levels.power must be in (0, 1)");
+}
 
-  const Eigen::MatrixXd PHt = P * H.transpose();
-  const Eigen::MatrixXd Qdd = H * PHt + R;  // covariance of the innovation under H0
-
-  UpdateTest t;
-  t.num_observations = static_cast<std::size_t>(n);
-  t.w_critical = normal_quantile(1.0 - 0.5 * levels.alpha_local);
-  t.excluded.assign(t.num_observations, false);
-
-  std::vector<Eigen::Index> keep(static_cast<std::size_t>(n));
-  for (Eigen::Index i = 0; i < n; ++i) keep[i] = i;
+/// The first round, on all observations `keep`: the global test, the w-tests and the MDBs into `t`.
+Round global_test(const Eigen::MatrixXd& Qdd, const Eigen::VectorXd& d, const std::vector<Eigen::Index>& keep,
+                  const TestLevels& levels, UpdateTest& t) {
+  const Eigen::Index n = d.size();
   Round round = test_round(Qdd, d, keep);
   t.global_statistic = round.statistic;
   t.global_critical = cached_chi_square_quantile(1.0 - levels.alpha_global, t.num_observations);
@@ -98,9 +93,14 @@ UpdateTest tested_update(Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<Eigen::Matrix
   const double lambda0 = cached_lambda0(levels.alpha_local, levels.power);
   t.mdb.resize(t.num_observations);
   for (Eigen::Index i = 0; i < n; ++i) t.mdb[i] = std::sqrt(lambda0 / round.qinv_ii(i));
+  return round;
+}
 
-  // Iterated data snooping: exclude the largest |w| beyond its critical value while the global
-  // test on the remaining observations fails (identification + adaptation by exclusion).
+/// Iterated data snooping from the first round `round`: exclude the largest |w| beyond its critical
+/// value while the global test on the remaining observations fails (identification + adaptation by
+/// exclusion). Removes the excluded ones from `keep`; the final test goes into `t`.
+void data_snooping(const Eigen::MatrixXd& Qdd, const Eigen::VectorXd& d, const TestLevels& levels, Round round,
+                   std::vector<Eigen::Index>& keep, UpdateTest& t) {
   const std::size_t max_exclusions = levels.max_exclusions == 0 ? t.num_observations - 1 : levels.max_exclusions;
   double statistic = round.statistic, critical = t.global_critical;
   while (levels.snooping && statistic > critical && t.num_excluded < max_exclusions) {
@@ -121,37 +121,76 @@ UpdateTest tested_update(Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<Eigen::Matrix
   t.dof = keep.size();
   t.final_statistic = statistic;
   t.final_critical = critical;
-  t.redundancy.assign(t.num_observations, 0.0);
-  t.weighted_residual.assign(t.num_observations, 0.0);
-  if (keep.empty()) return t;  // every observation excluded: x and P untouched
+}
 
-  // Joseph-form update on the kept rows (Bucy & Joseph 1968): P+ = (I - K H) P- (I - K H)^T + K R K^T
-  // stays symmetric positive semi-definite for any gain, unlike (I - K H) P-.
-  const Eigen::Index k = static_cast<Eigen::Index>(keep.size());
-  Eigen::MatrixXd Hk(k, m), Rk(k, k), Qk(k, k), PHtk(m, k);
-  Eigen::VectorXd dk(k);
+/// The update's matrices restricted to the kept observations.
+struct KeptRows {
+  Eigen::MatrixXd H, R, Qdd, PHt;
+  Eigen::VectorXd d;
+};
+
+KeptRows kept_rows(const Eigen::VectorXd& d, const Eigen::MatrixXd& H, const Eigen::MatrixXd& R,
+                   const Eigen::MatrixXd& PHt, const Eigen::MatrixXd& Qdd, const std::vector<Eigen::Index>& keep) {
+  const Eigen::Index k = static_cast<Eigen::Index>(keep.size()), m = H.cols();
+  KeptRows o{Eigen::MatrixXd(k, m), Eigen::MatrixXd(k, k), Eigen::MatrixXd(k, k), Eigen::MatrixXd(m, k),
+             Eigen::VectorXd(k)};
   for (Eigen::Index i = 0; i < k; ++i) {
-    Hk.row(i) = H.row(keep[i]);
-    PHtk.col(i) = PHt.col(keep[i]);
-    dk(i) = d(keep[i]);
+    o.H.row(i) = H.row(keep[i]);
+    o.PHt.col(i) = PHt.col(keep[i]);
+    o.d(i) = d(keep[i]);
     for (Eigen::Index j = 0; j < k; ++j) {
-      Rk(i, j) = R(keep[i], keep[j]);
-      Qk(i, j) = Qdd(keep[i], keep[j]);
+      o.R(i, j) = R(keep[i], keep[j]);
+      o.Qdd(i, j) = Qdd(keep[i], keep[j]);
     }
   }
-  const Eigen::LLT<Eigen::MatrixXd> llt(Qk);
-  const Eigen::MatrixXd K = llt.solve(PHtk.transpose()).transpose();  // K = P- H^T Q_dd^-1
-  const Eigen::MatrixXd RQinv = llt.solve(Rk).transpose();            // R Q_dd^-1 (both symmetric)
-  const Eigen::VectorXd Qinv_d = llt.solve(dk);                       // = R^-1 v
-  const Eigen::VectorXd v = Rk * Qinv_d;
+  return o;
+}
+
+/// Joseph-form update on the kept rows (Bucy & Joseph 1968): P+ = (I - K H) P- (I - K H)^T + K R K^T
+/// stays symmetric positive semi-definite for any gain, unlike (I - K H) P-. Also the kept
+/// observations' redundancy numbers and weighted residuals into `t`.
+void joseph_update(Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<Eigen::MatrixXd> P, const KeptRows& kept,
+                   const std::vector<Eigen::Index>& keep, UpdateTest& t) {
+  const Eigen::Index m = x.size(), k = static_cast<Eigen::Index>(keep.size());
+  const Eigen::LLT<Eigen::MatrixXd> llt(kept.Qdd);
+  const Eigen::MatrixXd K = llt.solve(kept.PHt.transpose()).transpose();  // K = P- H^T Q_dd^-1
+  const Eigen::MatrixXd RQinv = llt.solve(kept.R).transpose();            // R Q_dd^-1 (both symmetric)
+  const Eigen::VectorXd Qinv_d = llt.solve(kept.d);                       // = R^-1 v
+  const Eigen::VectorXd v = kept.R * Qinv_d;
   for (Eigen::Index i = 0; i < k; ++i) {
     t.redundancy[static_cast<std::size_t>(keep[i])] = RQinv(i, i);
     t.weighted_residual[static_cast<std::size_t>(keep[i])] = v(i) * Qinv_d(i);
   }
-  x += K * dk;
-  const Eigen::MatrixXd IKH = Eigen::MatrixXd::Identity(m, m) - K * Hk;
-  const Eigen::MatrixXd Pp = IKH * P * IKH.transpose() + K * Rk * K.transpose();
+  x += K * kept.d;
+  const Eigen::MatrixXd IKH = Eigen::MatrixXd::Identity(m, m) - K * kept.H;
+  const Eigen::MatrixXd Pp = IKH * P * IKH.transpose() + K * kept.R * K.transpose();
   P = 0.5 * (Pp + Pp.transpose());
+}
+
+}  // namespace
+
+UpdateTest tested_update(Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<Eigen::MatrixXd> P, const Eigen::VectorXd& d,
+                         const Eigen::MatrixXd& H, const Eigen::MatrixXd& R, const TestLevels& levels) {
+  require_valid_inputs(x, P, d, H, R, levels);
+  const Eigen::Index n = d.size();
+
+  const Eigen::MatrixXd PHt = P * H.transpose();
+  const Eigen::MatrixXd Qdd = H * PHt + R;  // covariance of the innovation under H0
+
+  UpdateTest t;
+  t.num_observations = static_cast<std::size_t>(n);
+  t.w_critical = normal_quantile(1.0 - 0.5 * levels.alpha_local);
+  t.excluded.assign(t.num_observations, false);
+
+  std::vector<Eigen::Index> keep(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i) keep[i] = i;
+  Round round = global_test(Qdd, d, keep, levels, t);
+  data_snooping(Qdd, d, levels, std::move(round), keep, t);
+  t.redundancy.assign(t.num_observations, 0.0);
+  t.weighted_residual.assign(t.num_observations, 0.0);
+  if (keep.empty()) return t;  // every observation excluded: x and P untouched
+
+  joseph_update(x, P, kept_rows(d, H, R, PHt, Qdd, keep), keep, t);
   t.updated = true;
   return t;
 }

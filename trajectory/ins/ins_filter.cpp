@@ -72,6 +72,23 @@ std::vector<SpeedWindow> speed_windows(const std::vector<InsInputs::Speed>& odo,
   return windows;
 }
 
+/// The first window at or after `t`, or odo.end().
+std::vector<SpeedWindow>::const_iterator window_at_or_after(const std::vector<SpeedWindow>& odo, double t) {
+  return std::lower_bound(odo.begin(), odo.end(), t, [](const SpeedWindow& w, double x) { return w.t_s < x; });
+}
+
+/// The odometer speed at `t`: linear between the windows around it, the first or last window's
+/// speed outside their span. `odo` must not be empty.
+double odometer_speed_at(const std::vector<SpeedWindow>& odo, double t) {
+  const auto after = window_at_or_after(odo, t);
+  if (after == odo.begin()) return after->speed_mps;
+  if (after == odo.end()) return std::prev(after)->speed_mps;
+  const auto before = std::prev(after);
+  const double span = after->t_s - before->t_s;
+  const double w = span > 0.0 ? (t - before->t_s) / span : 0.0;
+  return (1.0 - w) * before->speed_mps + w * after->speed_mps;
+}
+
 class ForwardFilter {
  public:
   ForwardFilter(const InsInputs& in, const InsOptions& opt, InsSolution& sol)
@@ -165,9 +182,7 @@ class ForwardFilter {
   StaticLevelling static_levelling(const std::vector<ImuSample>& imu, double t0) const {
     StaticLevelling st;
     if (!opt_.use_zupt || odo_.empty()) return st;
-    std::size_t j = static_cast<std::size_t>(
-        std::lower_bound(odo_.begin(), odo_.end(), t0, [](const SpeedWindow& w, double t) { return w.t_s < t; }) -
-        odo_.begin());
+    std::size_t j = static_cast<std::size_t>(window_at_or_after(odo_, t0) - odo_.begin());
     // The last standing window before t0, then back to where the standing began.
     while (j > 0 && std::abs(odo_[j - 1].speed_mps) > opt_.zupt_speed_threshold_mps) --j;
     if (j == 0) return st;
@@ -207,10 +222,16 @@ class ForwardFilter {
     return st;
   }
 
-  /// Initial alignment at the first fix where GNSS shows the vehicle moving: heading from the GNSS
-  /// course, roll and pitch from the mean specific force of the window before it with the forward
-  /// acceleration (from the fixes' speed change) removed. Returns the IMU index to start from.
-  std::size_t align(const std::vector<ImuSample>& imu) {
+  /// The GNSS chord from fix `a` to fix `fix` the alignment starts from, and its horizontal
+  /// velocity (z left at 0).
+  struct AlignmentChord {
+    std::size_t a = 0, fix = 0;
+    Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  };
+
+  /// The first fix (after the levelling window, outside outages) whose chord back to an earlier
+  /// fix shows the vehicle moving at alignment_min_speed_mps.
+  AlignmentChord find_alignment_chord(const std::vector<ImuSample>& imu) const {
     const auto& fixes = gnss_;
     if (fixes.size() < 2) throw std::invalid_argument("ins: need at least 2 GNSS fixes for the alignment");
     std::size_t a = 0, j = 1;
@@ -235,47 +256,60 @@ class ForwardFilter {
     if (!found)
       throw std::invalid_argument("ins: no alignment: GNSS never shows a speed of " +
                                   std::to_string(opt_.alignment_min_speed_mps) + " m/s within the IMU data");
-    const std::size_t fix = j - 1;
-    const double t_start = fixes[fix].t_s - opt_.gnss_latency_s;
+    return {a, j - 1, v};
+  }
+
+  /// Index of the first IMU sample at or after `t_start`, where the filter starts.
+  static std::size_t alignment_start_index(const std::vector<ImuSample>& imu, double t_start) {
     auto it = std::lower_bound(imu.begin(), imu.end(), t_start,
                                [](const ImuSample& s, double t) { return s.t_s < t; });
     if (it == imu.end()) throw std::invalid_argument("ins: alignment fix is after the last IMU sample");
-    const std::size_t i0 = static_cast<std::size_t>(it - imu.begin());
+    return static_cast<std::size_t>(it - imu.begin());
+  }
 
-    // Speed and forward acceleration at the start: from the odometer when there is one (its
-    // noise is centimetres per second, a GNSS chord's decimetres), else from two GNSS chords.
-    const double t0 = imu[i0].t_s;
-    const double chord_speed = v.head<2>().norm();
-    double speed_now = chord_speed, accel_fwd = 0.0;
-    bool speed_from_odometer = false;
+  /// Horizontal speed and forward acceleration at the start.
+  struct StartSpeed {
+    double chord_speed = 0.0;  ///< of the alignment chord
+    double speed_now = 0.0, accel_fwd = 0.0;
+    bool from_odometer = false;
+  };
+
+  /// Speed and forward acceleration at the start t0: from the odometer when there is one (its
+  /// noise is centimetres per second, a GNSS chord's decimetres), else from two GNSS chords.
+  StartSpeed start_speed(const AlignmentChord& c, double t0) const {
+    const auto& fixes = gnss_;
+    StartSpeed s;
+    s.chord_speed = c.v.head<2>().norm();
+    s.speed_now = s.chord_speed;
     if (odo_.size() >= 2) {
-      auto after = std::lower_bound(odo_.begin(), odo_.end(), t0, [](const SpeedWindow& w, double t) { return w.t_s < t; });
+      const auto after = window_at_or_after(odo_, t0);
       if (after != odo_.begin() && after != odo_.end()) {
-        const auto before = std::prev(after);
-        const double span = after->t_s - before->t_s;
-        const double w = span > 0.0 ? (t0 - before->t_s) / span : 0.0;
-        speed_now = (1.0 + opt_.odometer_scale_error) * ((1.0 - w) * before->speed_mps + w * after->speed_mps);
+        s.speed_now = (1.0 + opt_.odometer_scale_error) * odometer_speed_at(odo_, t0);
         // Acceleration over the levelling window.
-        auto back = std::lower_bound(odo_.begin(), odo_.end(), t0 - opt_.alignment_window_s,
-                                     [](const SpeedWindow& x, double t) { return x.t_s < t; });
+        const auto back = window_at_or_after(odo_, t0 - opt_.alignment_window_s);
         if (back != odo_.end() && after->t_s > back->t_s)
-          accel_fwd = (1.0 + opt_.odometer_scale_error) * (after->speed_mps - back->speed_mps) / (after->t_s - back->t_s);
-        speed_from_odometer = true;
+          s.accel_fwd = (1.0 + opt_.odometer_scale_error) * (after->speed_mps - back->speed_mps) / (after->t_s - back->t_s);
+        s.from_odometer = true;
       }
     }
-    if (!speed_from_odometer) {
-      for (std::size_t k = a; k > 0; --k) {
-        const double dt = fixes[a].t_s - fixes[k - 1].t_s;
+    if (!s.from_odometer) {
+      for (std::size_t k = c.a; k > 0; --k) {
+        const double dt = fixes[c.a].t_s - fixes[k - 1].t_s;
         if (dt >= 1.0) {
-          const double speed_before = (fixes[a].p_t - fixes[k - 1].p_t).norm() / dt;
-          accel_fwd = (chord_speed - speed_before) / (0.5 * (fixes[fix].t_s - fixes[k - 1].t_s));
+          const double speed_before = (fixes[c.a].p_t - fixes[k - 1].p_t).norm() / dt;
+          s.accel_fwd = (s.chord_speed - speed_before) / (0.5 * (fixes[c.fix].t_s - fixes[k - 1].t_s));
           break;
         }
       }
     }
-    // Levelling: the mean specific force is the gravity reaction plus the vehicle's acceleration,
-    // forward (speed change) and to the left (centripetal, speed x yaw rate: 1.6 m/s^2, i.e. 9 deg
-    // of false roll, in a 50 m circle at 9 m/s).
+    return s;
+  }
+
+  /// Levelling: roll and pitch from the mean specific force over the window before imu[i0], which
+  /// is the gravity reaction plus the vehicle's acceleration, forward (speed change) and to the
+  /// left (centripetal, speed x yaw rate: 1.6 m/s^2, i.e. 9 deg of false roll, in a 50 m circle at
+  /// 9 m/s).
+  Eigen::Vector2d levelled_roll_pitch(const std::vector<ImuSample>& imu, std::size_t i0, const StartSpeed& s) const {
     Eigen::Vector3d f_mean = Eigen::Vector3d::Zero(), w_mean = Eigen::Vector3d::Zero();
     std::size_t n = 0;
     for (std::size_t k = i0 + 1; k-- > 0 && imu[k].t_s >= imu[i0].t_s - opt_.alignment_window_s;) {
@@ -285,31 +319,23 @@ class ForwardFilter {
     }
     f_mean /= static_cast<double>(n);
     w_mean /= static_cast<double>(n);
-    f_mean.x() -= accel_fwd;
-    f_mean.y() -= speed_now * w_mean.z();
-    double roll = std::atan2(f_mean.y(), f_mean.z());
-    double pitch = std::atan2(f_mean.x(), std::hypot(f_mean.y(), f_mean.z()));
-    const StaticLevelling st = static_levelling(imu, imu[i0].t_s);
-    if (st.found) {
-      roll = st.roll_pitch_t0.x();
-      pitch = st.roll_pitch_t0.y();
-      sol_.static_alignment = true;
-    }
-    // The chord is the integral of the velocity over it: chord = R(alpha0) * integral of
-    // s(t) (cos da(t), sin da(t)) dt, with da the yaw turned since the chord's start (gyro) and s
-    // the speed (odometer, else constant). That gives the course at the chord's start exactly,
-    // even in a turn while accelerating (taking the chord's direction as the course at its middle
-    // time is off by several degrees there), and from it the course at the start time t0.
-    const double t_a = fixes[a].t_s, t_f = fixes[fix].t_s;
-    auto speed_at = [&](double t) {
-      if (!speed_from_odometer) return chord_speed;
-      auto after = std::lower_bound(odo_.begin(), odo_.end(), t, [](const SpeedWindow& w, double x) { return w.t_s < x; });
-      if (after == odo_.begin()) return after->speed_mps;
-      if (after == odo_.end()) return std::prev(after)->speed_mps;
-      const auto before = std::prev(after);
-      const double w = (t - before->t_s) / (after->t_s - before->t_s);
-      return (1.0 - w) * before->speed_mps + w * after->speed_mps;
-    };
+    f_mean.x() -= s.accel_fwd;
+    f_mean.y() -= s.speed_now * w_mean.z();
+    const double roll = std::atan2(f_mean.y(), f_mean.z());
+    const double pitch = std::atan2(f_mean.x(), std::hypot(f_mean.y(), f_mean.z()));
+    return Eigen::Vector2d(roll, pitch);
+  }
+
+  /// The course at the start time t0 [rad, clockwise from north] from the chord and the gyro.
+  /// The chord is the integral of the velocity over it: chord = R(alpha0) * integral of
+  /// s(t) (cos da(t), sin da(t)) dt, with da the yaw turned since the chord's start (gyro) and s
+  /// the speed (odometer, else constant). That gives the course at the chord's start exactly,
+  /// even in a turn while accelerating (taking the chord's direction as the course at its middle
+  /// time is off by several degrees there), and from it the course at the start time t0.
+  double course_at_start(const std::vector<ImuSample>& imu, const AlignmentChord& c, const StartSpeed& s,
+                         double t0) const {
+    const double t_a = gnss_[c.a].t_s, t_f = gnss_[c.fix].t_s;
+    auto speed_at = [&](double t) { return s.from_odometer ? odometer_speed_at(odo_, t) : s.chord_speed; };
     double turned = 0.0, turned_at_t0 = 0.0;  // counter-clockwise yaw since t_a [rad]
     Eigen::Vector2d S = Eigen::Vector2d::Zero();
     const double t_end = std::max(t_f, t0);
@@ -323,13 +349,15 @@ class ForwardFilter {
       turned += rate * (hi - lo);
       if (hi <= t0) turned_at_t0 = turned;
     }
-    const double alpha_chord = std::atan2(v.y(), v.x());  // counter-clockwise from east
+    const double alpha_chord = std::atan2(c.v.y(), c.v.x());  // counter-clockwise from east
     const double alpha0 = alpha_chord - std::atan2(S.y(), S.x());
-    const double speed_h = speed_from_odometer ? speed_now : chord_speed + accel_fwd * (t0 - 0.5 * (t_a + t_f));
-    const double course = 0.5 * kPi - (alpha0 + turned_at_t0);  // clockwise from north
-    v.head<2>() = speed_h * Eigen::Vector2d(std::sin(course), std::cos(course));
-    const double heading = course + opt_.mount_pitch_yaw_rad.y();
+    return 0.5 * kPi - (alpha0 + turned_at_t0);  // clockwise from north
+  }
 
+  /// The nominal state at the start: attitude and velocity from the alignment, position from the
+  /// fix (moved by the lever arm and to t0), calibration states at their configured values.
+  void init_nominal(const StaticLevelling& st, const Eigen::Vector3d& p_fix, const Eigen::Matrix3d& R_t_body,
+                    const Eigen::Vector3d& v, double t0, double t_start) {
     // Per axis, the standing estimate replaces the prior only where it is the better one (for a
     // tactical gyro the Earth rate's unknown horizontal part exceeds the bias prior itself).
     x_.gyro_bias = opt_.gyro_bias;
@@ -341,26 +369,29 @@ class ForwardFilter {
     x_.gnss_lever_arm = opt_.gnss_lever_arm_m;
     x_.gnss_latency_s = opt_.gnss_latency_s;
     x_.mount_pitch_yaw = opt_.mount_pitch_yaw_rad;
-    const Eigen::Vector3d p_fix = fixes[fix].p_t;
-    const Eigen::Matrix3d R_t_body =
-        frame_.R_enu_t(p_fix).transpose() * R_level_body_from_rph(Eigen::Vector3d(roll, pitch, heading));
-    x_.nav.t_s = imu[i0].t_s;
+    x_.nav.t_s = t0;
     x_.nav.q_t_body = Eigen::Quaterniond(R_t_body).normalized();
     x_.nav.v_t = v;
-    x_.nav.p_t = p_fix - R_t_body * x_.gnss_lever_arm + v * (imu[i0].t_s - t_start);
+    x_.nav.p_t = p_fix - R_t_body * x_.gnss_lever_arm + v * (t0 - t_start);
+  }
 
+  /// The initial covariance: the configured sigmas, raised to what the chord's noise implies for
+  /// velocity and course, and the position's correlation with lever arm and latency.
+  void init_covariance(const AlignmentChord& c, const StartSpeed& s, double speed_h, const StaticLevelling& st,
+                       const Eigen::Matrix3d& R_t_body, const Eigen::Vector3d& v) {
+    const auto& fixes = gnss_;
     const double sp = opt_.initial_position_sigma_m > 0.0 ? opt_.initial_position_sigma_m
-                                                          : fixes[fix].sigma_m.maxCoeff();
+                                                          : fixes[c.fix].sigma_m.maxCoeff();
     StateVector sigma = StateVector::Zero();
     sigma.segment<3>(kPos).setConstant(sp);
     // Velocity and course from the chord carry the fixes' noise (and the acceleration over the
     // chord): the initial sigmas are at least what that implies.
-    const double chord_dt = fixes[fix].t_s - fixes[a].t_s;
+    const double chord_dt = fixes[c.fix].t_s - fixes[c.a].t_s;
     const double chord_len = v.head<2>().norm() * chord_dt;
-    const double sigma_h = fixes[fix].sigma_m.head<2>().maxCoeff();
+    const double sigma_h = fixes[c.fix].sigma_m.head<2>().maxCoeff();
     // Across track the chord's direction error times the speed; along track the speed's error.
-    const double along = speed_from_odometer ? opt_.odometer_sigma_mps + std::abs(opt_.initial_odometer_scale_sigma * speed_now)
-                                             : std::sqrt(2.0) * sigma_h / chord_dt + std::abs(accel_fwd) * 0.5 * chord_dt;
+    const double along = s.from_odometer ? opt_.odometer_sigma_mps + std::abs(opt_.initial_odometer_scale_sigma * s.speed_now)
+                                         : std::sqrt(2.0) * sigma_h / chord_dt + std::abs(s.accel_fwd) * 0.5 * chord_dt;
     const double across = speed_h * std::sqrt(2.0) * sigma_h / chord_len;
     sigma.segment<3>(kVel).setConstant(std::max({opt_.initial_velocity_sigma_mps, along, across}));
     sigma(kVel + 2) = std::max(sigma(kVel + 2), 0.5);
@@ -385,16 +416,53 @@ class ForwardFilter {
     P_.block<3, 1>(kPos, kGnssLatency) = var_tau * v;
     P_.block<1, 3>(kGnssLatency, kPos) = var_tau * v.transpose();
     // The initial roll/pitch/heading sigmas are local-level; in t axes near the origin they are the same.
+  }
+
+  /// The first epoch at the aligned state, and the event queues moved past it.
+  void start_at_alignment() {
     t_cov_ = x_.nav.t_s;
     sol_.alignment_time_s = x_.nav.t_s;
     sol_.epochs.push_back({x_, P_, StateMatrix::Identity(), 0.0, 1.0, StateVector::Zero(), false});
 
     // Skip events before the start.
-    while (next_gnss_ < fixes.size() && fixes[next_gnss_].t_s - x_.gnss_latency_s <= x_.nav.t_s) ++next_gnss_;
+    while (next_gnss_ < gnss_.size() && gnss_[next_gnss_].t_s - x_.gnss_latency_s <= x_.nav.t_s) ++next_gnss_;
     while (next_vel_ < vel_.size() &&
            vel_[next_vel_].t_s - opt_.gnss_velocity_latency_s <= x_.nav.t_s)
       ++next_vel_;
     while (next_odo_ < odo_.size() && odo_[next_odo_].t_s <= x_.nav.t_s) ++next_odo_;
+  }
+
+  /// Initial alignment at the first fix where GNSS shows the vehicle moving: heading from the GNSS
+  /// course, roll and pitch from the mean specific force of the window before it with the forward
+  /// acceleration (from the fixes' speed change) removed. Returns the IMU index to start from.
+  std::size_t align(const std::vector<ImuSample>& imu) {
+    const AlignmentChord chord = find_alignment_chord(imu);
+    const double t_start = gnss_[chord.fix].t_s - opt_.gnss_latency_s;
+    const std::size_t i0 = alignment_start_index(imu, t_start);
+    const double t0 = imu[i0].t_s;
+    const StartSpeed speed = start_speed(chord, t0);
+
+    Eigen::Vector2d roll_pitch = levelled_roll_pitch(imu, i0, speed);
+    const StaticLevelling st = static_levelling(imu, t0);
+    if (st.found) {
+      roll_pitch = st.roll_pitch_t0;
+      sol_.static_alignment = true;
+    }
+
+    const double course = course_at_start(imu, chord, speed, t0);
+    const double t_a = gnss_[chord.a].t_s, t_f = gnss_[chord.fix].t_s;
+    const double speed_h =
+        speed.from_odometer ? speed.speed_now : speed.chord_speed + speed.accel_fwd * (t0 - 0.5 * (t_a + t_f));
+    Eigen::Vector3d v = chord.v;
+    v.head<2>() = speed_h * Eigen::Vector2d(std::sin(course), std::cos(course));
+    const double heading = course + opt_.mount_pitch_yaw_rad.y();
+
+    const Eigen::Vector3d p_fix = gnss_[chord.fix].p_t;
+    const Eigen::Matrix3d R_t_body = frame_.R_enu_t(p_fix).transpose() *
+                                     R_level_body_from_rph(Eigen::Vector3d(roll_pitch.x(), roll_pitch.y(), heading));
+    init_nominal(st, p_fix, R_t_body, v, t0, t_start);
+    init_covariance(chord, speed, speed_h, st, R_t_body, v);
+    start_at_alignment();
     return i0;
   }
 

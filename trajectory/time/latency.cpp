@@ -93,100 +93,104 @@ std::string LatencyResult::brief_report() const {
   return buf;
 }
 
-LatencyResult estimate_latency(const ScalarSeries& a, const ScalarSeries& b,
-                               const LatencyOptions& options) {
+namespace {
+
+/// The inputs' common requirements: valid options and values, monotonic times, one time scale and
+/// at least 3 samples each. `pair` names the two streams in messages.
+void require_latency_inputs(const ScalarSeries& a, const ScalarSeries& b, const LatencyOptions& options,
+                            const std::string& pair) {
   options.validate();
   validate_values(a);  // a NaN value would poison every sum below: refuse it with its record
   validate_values(b);
   require_monotonic(a);
   require_monotonic(b);
-  const std::string pair = "latency '" + a.name + "' vs '" + b.name + "'";
   if (a.time_scale != b.time_scale)
     throw std::invalid_argument(pair + ": time scales differ (" + to_string(a.time_scale) + " vs " +
                                 to_string(b.time_scale) + "); convert one before synchronising");
   if (a.size() < 3 || b.size() < 3)
     throw std::invalid_argument(pair + ": need at least 3 samples in each stream");
+}
 
-  LatencyResult r;
-  const double lo_s = std::max(a.start_s(), b.start_s());
-  const double hi_s = std::min(a.end_s(), b.end_s());
-  const TimeCheckReport ca = check_times(a), cb = check_times(b);
-  const double dt_max_s = std::max(ca.median_dt_s, cb.median_dt_s);
-  // The overlap must hold the whole lag window on both sides plus a few samples, or the
-  // correlation at the extreme lags rests on nothing.
-  if (!(hi_s - lo_s > 2 * options.max_lag_s + 10 * dt_max_s))
-    throw std::invalid_argument(pair + ": overlap of " + std::to_string(std::max(0.0, hi_s - lo_s)) +
-                                " s is too short for a lag window of +-" +
-                                std::to_string(options.max_lag_s) + " s");
+/// The correlation of the two resampled streams at every lag in [-max_lag, max_lag] and the
+/// lag of its (finite) maximum.
+struct CorrelationCurve {
+  std::vector<double> c;  ///< at lag + max_lag, NaN where undefined
+  long best = 0;
+  double best_c = -std::numeric_limits<double>::infinity();
+};
 
-  // --- 1. coarse: normalised cross-correlation at a common rate -------------------------------
-  r.rate_hz = options.rate_hz > 0 ? options.rate_hz : std::max(ca.median_rate_hz, cb.median_rate_hz);
+CorrelationCurve correlation_curve(const std::vector<double>& A, const std::vector<double>& B, long max_lag) {
+  CorrelationCurve k;
+  k.c.assign(std::size_t(2 * max_lag + 1), kNaN);
+  for (long lag = -max_lag; lag <= max_lag; ++lag) {
+    std::size_t pairs = 0;
+    const double v = correlation_at_lag(A, B, lag, &pairs);
+    k.c[std::size_t(lag + max_lag)] = v;
+    if (std::isfinite(v) && v > k.best_c) {
+      k.best_c = v;
+      k.best = lag;
+    }
+  }
+  return k;
+}
+
+/// Coarse stage: normalised cross-correlation at a common rate over the overlap [lo_s, hi_s],
+/// its peak refined by a parabola. Fills the coarse figures of `r`; false when `r` is final
+/// (its termination says why).
+bool coarse_delay(const ScalarSeries& a, const ScalarSeries& b, double lo_s, double hi_s, double auto_rate_hz,
+                  const LatencyOptions& options, LatencyResult& r) {
+  r.rate_hz = options.rate_hz > 0 ? options.rate_hz : auto_rate_hz;
   const std::vector<double> grid = equidistant_epochs(lo_s, hi_s, r.rate_hz);
   const std::vector<double> A = sample_at(a, grid, options.max_gap_s);
   const std::vector<double> B = sample_at(b, grid, options.max_gap_s);
   r.xcorr_samples = grid.size();
   const long max_lag = long(std::ceil(options.max_lag_s * r.rate_hz));
-  std::vector<double> c(std::size_t(2 * max_lag + 1), kNaN);
-  long best = 0;
-  double best_c = -std::numeric_limits<double>::infinity();
-  for (long lag = -max_lag; lag <= max_lag; ++lag) {
-    std::size_t pairs = 0;
-    const double v = correlation_at_lag(A, B, lag, &pairs);
-    c[std::size_t(lag + max_lag)] = v;
-    if (std::isfinite(v) && v > best_c) {
-      best_c = v;
-      best = lag;
-    }
-  }
+  const CorrelationCurve k = correlation_curve(A, B, max_lag);
+  const long best = k.best;
+  const double best_c = k.best_c;
   if (!std::isfinite(best_c)) {
     r.termination = "no correlation: a stream is constant or has no valid overlap";
-    return r;
+    return false;
   }
   r.correlation_peak = best_c;
   double frac = 0.0;
   if (best == -max_lag || best == max_lag) {
     r.tau_xcorr_s = r.tau_s = double(best) / r.rate_hz;
     r.termination = "correlation peak at the edge of the lag window; widen max_lag_s";
-    return r;
+    return false;
   }
   {
-    const double cm = c[std::size_t(best - 1 + max_lag)], c0 = best_c, cp = c[std::size_t(best + 1 + max_lag)];
+    const double cm = k.c[std::size_t(best - 1 + max_lag)], c0 = best_c, cp = k.c[std::size_t(best + 1 + max_lag)];
     const double den = cm - 2 * c0 + cp;
     if (std::isfinite(den) && den < 0) frac = 0.5 * (cm - cp) / den;  // vertex of the parabola
   }
   r.tau_xcorr_s = r.tau_s = (double(best) + frac) / r.rate_hz;
   if (best_c < options.min_correlation) {
     r.termination = "correlation peak below min_correlation";
-    return r;
+    return false;
   }
+  return true;
+}
 
-  // --- 2. fine: Gauss-Newton on x_k ~ alpha + beta * y(t_k + d) --------------------------------
-  // x: the sparser stream at its own epochs; y: the denser one, interpolated. With x = a,
-  // a(t) = b(t - tau) gives d = -tau; with x = b, b(u) = a(u + tau) gives d = +tau.
-  const bool x_is_a = ca.median_dt_s >= cb.median_dt_s;
-  const ScalarSeries& xs = x_is_a ? a : b;
-  const ScalarSeries& ys = x_is_a ? b : a;
-  const double sign = x_is_a ? -1.0 : 1.0;
-  const double dt_y_s = x_is_a ? cb.median_dt_s : ca.median_dt_s;
-  const double h_s = std::max(dt_max_s, 1.5 * dt_y_s);  // > dt_y: see the header
-  const double margin_s = options.max_lag_s + h_s;
+/// The fine stage's least-squares problem x_k ~ alpha + beta * y(t_k + d) in p = (d, alpha, beta):
+/// x the sparser stream at its own epochs, y the denser one, interpolated. With x = a,
+/// a(t) = b(t - tau) gives d = -tau; with x = b, b(u) = a(u + tau) gives d = +tau.
+struct FineFit {
+  FineFit(const ScalarSeries& y, const LatencyOptions& o) : ys(y), options(o) {}
+
+  const ScalarSeries& ys;
+  const LatencyOptions& options;
+  bool x_is_a = true;
+  double sign = -1.0;  ///< tau = sign * d
+  double h_s = 0.0;    ///< half-width of y's central difference
   std::vector<double> t_x, v_x;
-  for (std::size_t k = 0; k < xs.size(); ++k) {
-    if (xs.t_s[k] < ys.start_s() + margin_s || xs.t_s[k] > ys.end_s() - margin_s) continue;
-    t_x.push_back(xs.t_s[k]);
-    v_x.push_back(xs.values[k](0));
-  }
-  if (t_x.size() < 10) {
-    r.termination = "fewer than 10 samples inside the overlap for the least-squares fit";
-    return r;
-  }
-
-  Eigen::Vector3d p(sign * r.tau_xcorr_s, 0.0, 1.0);  // d, alpha, beta
+  // Normal equations at the last accumulate(): J^T J, sum of squared residuals, residuals used.
   Eigen::Matrix3d JtJ = Eigen::Matrix3d::Zero();
   double sum_r2 = 0.0;
   std::size_t used = 0;
-  // One pass: normal equations at p. Residuals where y falls in a gap are left out.
-  auto accumulate = [&](const Eigen::Vector3d& at, Eigen::Vector3d* Jtr) {
+
+  /// One pass: normal equations at `at`. Residuals where y falls in a gap are left out.
+  void accumulate(const Eigen::Vector3d& at, Eigen::Vector3d* Jtr) {
     const std::vector<double> y0 = sample_at(ys, shifted(t_x, at(0)), options.max_gap_s);
     const std::vector<double> yp = sample_at(ys, shifted(t_x, at(0) + h_s), options.max_gap_s);
     const std::vector<double> ym = sample_at(ys, shifted(t_x, at(0) - h_s), options.max_gap_s);
@@ -210,32 +214,49 @@ LatencyResult estimate_latency(const ScalarSeries& a, const ScalarSeries& b,
       JtJ(1, 1) = 1.0;
       (*Jtr)(1) = 0.0;
     }
-  };
-  // Start offset and scale from the linear fit at the coarse delay: Gauss-Newton then starts
-  // near the solution in all three parameters.
-  {
-    Eigen::Vector3d Jtr;
-    accumulate(p, &Jtr);
-    const Eigen::Matrix2d N = JtJ.bottomRightCorner<2, 2>();
-    if (std::abs(N.determinant()) > 0) p.tail<2>() += N.ldlt().solve(Jtr.tail<2>().eval());
   }
+};
+
+/// The fine fit's streams and residual epochs: x's samples far enough inside y's span that every
+/// shifted epoch (within the lag window, plus the difference step) can be interpolated.
+FineFit make_fine_fit(const ScalarSeries& a, const ScalarSeries& b, const TimeCheckReport& ca,
+                      const TimeCheckReport& cb, double dt_max_s, const LatencyOptions& options) {
+  const bool x_is_a = ca.median_dt_s >= cb.median_dt_s;
+  const ScalarSeries& xs = x_is_a ? a : b;
+  FineFit f(x_is_a ? b : a, options);
+  f.x_is_a = x_is_a;
+  f.sign = x_is_a ? -1.0 : 1.0;
+  const double dt_y_s = x_is_a ? cb.median_dt_s : ca.median_dt_s;
+  f.h_s = std::max(dt_max_s, 1.5 * dt_y_s);  // > dt_y: see the header
+  const double margin_s = options.max_lag_s + f.h_s;
+  for (std::size_t k = 0; k < xs.size(); ++k) {
+    if (xs.t_s[k] < f.ys.start_s() + margin_s || xs.t_s[k] > f.ys.end_s() - margin_s) continue;
+    f.t_x.push_back(xs.t_s[k]);
+    f.v_x.push_back(xs.values[k](0));
+  }
+  return f;
+}
+
+/// Gauss-Newton iterations from `p` until the delay step is below tolerance_s; false when `r`
+/// is final (its termination says why).
+bool gauss_newton(FineFit& fit, Eigen::Vector3d& p, const LatencyOptions& options, LatencyResult& r) {
   for (r.iterations = 1; r.iterations <= options.max_iterations; ++r.iterations) {
     Eigen::Vector3d Jtr;
-    accumulate(p, &Jtr);
-    if (used < 10) {
+    fit.accumulate(p, &Jtr);
+    if (fit.used < 10) {
       r.termination = "fewer than 10 residuals left (gaps)";
-      return r;
+      return false;
     }
-    Eigen::LDLT<Eigen::Matrix3d> ldlt(JtJ);
+    Eigen::LDLT<Eigen::Matrix3d> ldlt(fit.JtJ);
     if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 0)) {
       r.termination = "normal equations singular: the signal does not vary";
-      return r;
+      return false;
     }
     const Eigen::Vector3d step = ldlt.solve(Jtr);
     p += step;
     if (!(std::abs(p(0)) <= options.max_lag_s)) {
       r.termination = "least-squares delay left the lag window";
-      return r;
+      return false;
     }
     if (std::abs(step(0)) < options.tolerance_s) {
       r.converged = true;
@@ -245,20 +266,26 @@ LatencyResult estimate_latency(const ScalarSeries& a, const ScalarSeries& b,
   if (!r.converged) {
     r.iterations = options.max_iterations;
     r.termination = "max_iterations reached";
-    return r;
+    return false;
   }
+  return true;
+}
 
-  // Covariance at the solution: sigma0^2 (J^T J)^-1 with 3 parameters fitted.
+/// The converged fit's figures: tau with its formal sigma, residual RMS, and offset and scale
+/// turned into a ~ offset + scale * b(t - tau).
+void report_fine_fit(FineFit& fit, const Eigen::Vector3d& p, LatencyResult& r) {
+  // Covariance at the solution: sigma0^2 (J^T J)^-1 with 3 parameters fitted (2 when the offset
+  // is held at 0).
   Eigen::Vector3d Jtr;
-  accumulate(p, &Jtr);
-  const double num_params = options.fit_offset ? 3.0 : 2.0;
-  const double sigma0_sq = sum_r2 / (double(used) - num_params);
-  const Eigen::Matrix3d cov = sigma0_sq * JtJ.inverse();
-  r.tau_s = sign * p(0);
+  fit.accumulate(p, &Jtr);
+  const double num_params = fit.options.fit_offset ? 3.0 : 2.0;
+  const double sigma0_sq = fit.sum_r2 / (double(fit.used) - num_params);
+  const Eigen::Matrix3d cov = sigma0_sq * fit.JtJ.inverse();
+  r.tau_s = fit.sign * p(0);
   r.sigma_s = std::sqrt(cov(0, 0));
-  r.residual_rms = std::sqrt(sum_r2 / double(used));
-  r.samples_used = used;
-  if (x_is_a) {  // a ~ alpha + beta * b(t - tau)
+  r.residual_rms = std::sqrt(fit.sum_r2 / double(fit.used));
+  r.samples_used = fit.used;
+  if (fit.x_is_a) {  // a ~ alpha + beta * b(t - tau)
     r.offset = p(1);
     r.scale = p(2);
   } else {  // b(t - tau) ~ alpha + beta * a(t)  =>  a(t) ~ (b(t - tau) - alpha) / beta
@@ -266,6 +293,47 @@ LatencyResult estimate_latency(const ScalarSeries& a, const ScalarSeries& b,
     r.offset = -p(1) / p(2);
   }
   r.termination = "tau step below tolerance_s";
+}
+
+}  // namespace
+
+LatencyResult estimate_latency(const ScalarSeries& a, const ScalarSeries& b,
+                               const LatencyOptions& options) {
+  const std::string pair = "latency '" + a.name + "' vs '" + b.name + "'";
+  require_latency_inputs(a, b, options, pair);
+
+  LatencyResult r;
+  const double lo_s = std::max(a.start_s(), b.start_s());
+  const double hi_s = std::min(a.end_s(), b.end_s());
+  const TimeCheckReport ca = check_times(a), cb = check_times(b);
+  const double dt_max_s = std::max(ca.median_dt_s, cb.median_dt_s);
+  // The overlap must hold the whole lag window on both sides plus a few samples, or the
+  // correlation at the extreme lags rests on nothing.
+  if (!(hi_s - lo_s > 2 * options.max_lag_s + 10 * dt_max_s))
+    throw std::invalid_argument(pair + ": overlap of " + std::to_string(std::max(0.0, hi_s - lo_s)) +
+                                " s is too short for a lag window of +-" +
+                                std::to_string(options.max_lag_s) + " s");
+
+  // --- 1. coarse: normalised cross-correlation at a common rate -------------------------------
+  if (!coarse_delay(a, b, lo_s, hi_s, std::max(ca.median_rate_hz, cb.median_rate_hz), options, r)) return r;
+
+  // --- 2. fine: Gauss-Newton on x_k ~ alpha + beta * y(t_k + d) --------------------------------
+  FineFit fit = make_fine_fit(a, b, ca, cb, dt_max_s, options);
+  if (fit.t_x.size() < 10) {
+    r.termination = "fewer than 10 samples inside the overlap for the least-squares fit";
+    return r;
+  }
+  Eigen::Vector3d p(fit.sign * r.tau_xcorr_s, 0.0, 1.0);  // d, alpha, beta
+  // Start offset and scale from the linear fit at the coarse delay: Gauss-Newton then starts
+  // near the solution in all three parameters.
+  {
+    Eigen::Vector3d Jtr;
+    fit.accumulate(p, &Jtr);
+    const Eigen::Matrix2d N = fit.JtJ.bottomRightCorner<2, 2>();
+    if (std::abs(N.determinant()) > 0) p.tail<2>() += N.ldlt().solve(Jtr.tail<2>().eval());
+  }
+  if (!gauss_newton(fit, p, options, r)) return r;
+  report_fine_fit(fit, p, r);
   return r;
 }
 
