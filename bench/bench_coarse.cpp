@@ -1,6 +1,6 @@
 // georeg_bench_coarse: georeg's coarse solvers (max clique + GNC-TLS, RANSAC) against PCL 1.13
 // (SampleConsensusPrerejective) and Open3D 0.16 (feature-based RANSAC, FGR) in one process, single
-// thread, on the same features, from N seeded random starts of the source (issue 4, item 5):
+// thread, on the same features, from N seeded random starts of the source:
 //   - 3DMatch pair: rotation uniform on SO(3), translation up to 3 m;
 //   - HDL-32E pair: yaw in +-180 deg, roll and pitch in +-10 deg, offset up to 10 m;
 // the distributions and seeds of test_coarse_registration.cpp, so the same starts.

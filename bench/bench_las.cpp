@@ -1,4 +1,4 @@
-// georeg_bench_las: issue 3's memory and speed must-hold, measured.
+// georeg_bench_las: memory and speed of LAS writing and georeferencing, measured.
 //
 //   (1) LAS: stream-write N points (default 1e8; LAS 1.4, point format 6, UTM zone 32N coordinates
 //       at 0.1 mm scale, GPS time, intensity, two returns, classes, scan angle, point source id =

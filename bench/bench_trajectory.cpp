@@ -1,6 +1,6 @@
 // georeg_bench_trajectory: the 3-D INS filter and its smoother on one hour of simulated data
 // (200 Hz consumer-grade IMU, 10 Hz odometer, 1 Hz GNSS; pipeline/simulation/simulate.hpp), on one core.
-// Issue 6 asks <= 5 s for the filter and <= 10 s with the smoother. There is no open peer with
+// The target is <= 5 s for the filter and <= 10 s with the smoother. There is no open peer with
 // the same inputs to run beside it here (KF-GINS is GNSS/INS only and not packaged in Debian), so
 // the figures are absolute, with the sample rate they correspond to.
 

@@ -1,4 +1,4 @@
-# georeg_bench_coarse (issue 4, item 5): coarse solvers vs PCL SampleConsensusPrerejective and
+# georeg_bench_coarse: coarse solvers vs PCL SampleConsensusPrerejective and
 # Open3D RANSAC / FGR on the same features. Included from bench/CMakeLists.txt after its PCL and
 # Open3D check, so PCL_LIBRARIES and Open3D::Open3D exist here; EXCLUDE_FROM_ALL as georeg_bench.
 add_executable(georeg_bench_coarse EXCLUDE_FROM_ALL

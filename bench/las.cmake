@@ -1,4 +1,4 @@
-# georeg_bench_las: issue 3's memory and speed figures (bench_las.cpp): a streaming LAS write and
+# georeg_bench_las: memory and speed figures (bench_las.cpp): a streaming LAS write and
 # read of 1e8 points with peak RSS per phase, georeferencing throughput per thread, and PCL's
 # binary PCD read of the same points as the reference. EXCLUDE_FROM_ALL like every bench target.
 # PCL (common + io only) stays in peer_pcl_pcd.cpp; without it the PCL column is skipped.

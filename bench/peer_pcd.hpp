@@ -1,5 +1,5 @@
 #pragma once
-// PCL's binary PCD as the reference figure of bench_las (issue 3, memory and speed). PCL headers
+// PCL's binary PCD as the reference figure of bench_las (memory and speed). PCL headers
 // stay in peer_pcl_pcd.cpp; this header is all bench_las.cpp sees. Built only when PCL 1.13 is
 // found (bench/las.cmake defines GEOREG_BENCH_HAVE_PCL=1 then).
 

@@ -49,8 +49,8 @@ struct LasPoint {
 };
 
 /// A default record to reset one with: `p = kBlankLasPoint` is a few vector stores, where
-/// `p = LasPoint{}` compiles to one `rep stos` per record (GCC 12, -O3), whose start-up cost
-/// dominated the read path (bench_las: read_chunk ~45 -> ~110 M points/s).
+/// `p = LasPoint{}` compiles to one `rep stos` per record, whose start-up cost dominated the read
+/// path (georeg_bench_las measures it).
 inline constexpr LasPoint kBlankLasPoint{};
 
 /// Scan angle in degrees for either encoding.

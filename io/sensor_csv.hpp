@@ -1,5 +1,5 @@
 #pragma once
-// IMU and odometer CSV ingest through a declared column map (issue 5, item 2). A CSV log names its
+// IMU and odometer CSV ingest through a declared column map. A CSV log names its
 // columns in a header row; the map (a small YAML file, read only here at the edge) says which column
 // holds which quantity and in which unit, so every stream comes out in SI: seconds, rad/s, m/s^2, m/s.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// Key-checked access to a YAML configuration, the one edge where georeg reads YAML (DESIGN.md):
+// Key-checked access to a YAML configuration, the one edge where georeg reads YAML (docs/design.md):
 // column maps (io/sensor_csv), trajectory configurations (pipeline/navigation/trajectory_config) and scanner
 // calibrations (pipeline/georeferencing/scanner_calibration). Every error is an io::InputError naming the file,
 // the line and the key path ("gnss.lever_arm_m"); unknown keys are errors, so a misspelt key

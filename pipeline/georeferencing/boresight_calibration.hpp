@@ -1,5 +1,5 @@
 #pragma once
-// Boresight and lever-arm self-calibration from overlapping passes (issue 3 item 5).
+// Boresight and lever-arm self-calibration from overlapping passes.
 //
 // Why: a boresight error delta rotates every scanner ray, a lever-arm error delta shifts it, and in
 // body axes: two passes over the same street in opposite directions (or at other attitudes) turn
@@ -27,7 +27,7 @@
 // theta, find correspondences (gated by distance, planarity and normal agreement), solve with Ceres
 // (Cauchy kernel), repeat with a shrinking gate until theta stops moving.
 //
-// Parameter vector theta (6), ordered [rotation, translation] as DESIGN.md asks:
+// Parameter vector theta (6), ordered [rotation, translation] (docs/design.md):
 //   [boresight roll, pitch, yaw (rad, ScannerCalibration's Rz*Ry*Rx convention), lever arm x, y, z (m,
 //   body axes)].
 //

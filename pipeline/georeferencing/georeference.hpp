@@ -1,5 +1,5 @@
 #pragma once
-// Georeferencing scanner frames with a trajectory (DESIGN.md data flow: trajectory x calibration x
+// Georeferencing scanner frames with a trajectory (docs/design.md data flow: trajectory x calibration x
 // frames -> georeferenced cloud). For every point
 //
 //     p_world = T_world_body(t) * T_body_scanner * p_scanner,   t = the point's own time,

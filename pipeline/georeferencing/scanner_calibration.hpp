@@ -1,7 +1,7 @@
 #pragma once
 // The scanner's mounting on the body: lever arm and boresight, with their standard deviations, as
 // georeferencing uses them (p_body = T_body_scanner * p_scanner) and as a calibration from
-// overlapping passes reports them. YAML is read and written only here (DESIGN.md: YAML at the edge).
+// overlapping passes reports them. YAML is read and written only here (docs/design.md: YAML at the edge).
 //
 // calib.yaml layout (every key is checked: an unknown key, a missing required key or a bad value is
 // an io::InputError naming the file, the line and the key):

@@ -1,5 +1,5 @@
 #pragma once
-// `georeg trajectory --model planar-straight|planar-circle|planar-kinematic`: the lecture's planar
+// `georeg trajectory --model planar-straight|planar-circle|planar-kinematic`: the planar
 // models (trajectory/planar/planar_models.hpp) on the streams of a trajectory configuration: GNSS
 // positions (east, north of the tangent frame, shifted by the configured or calibrated latency),
 // odometer speed and the gyro's body-up rate, the last two corrected by the sensor calibration

@@ -1,7 +1,7 @@
 #pragma once
 // `georeg trajectory --config traj.yaml`: the YAML that names the sensor streams, their column
 // maps, units, lever arms, noise and test levels, turned into the filter's inputs and options.
-// YAML is read only here (DESIGN.md: YAML at the CLI edge, plain structs inside).
+// YAML is read only here (docs/design.md: YAML at the edge, plain structs inside).
 //
 // Layout (every key is checked; an unknown key, a missing required key or a bad value is an
 // io::InputError naming the file and the key path, e.g. "gnss.lever_arm_m"):

@@ -1,6 +1,6 @@
 #pragma once
-// The sensor simulator (issue 6, item 5): a simulated drive = a reference path
-// (pipeline/simulation/simulate_path.hpp) plus IMU, odometer and GNSS readings with the lecture's error
+// The sensor simulator: a simulated drive = a reference path
+// (pipeline/simulation/simulate_path.hpp) plus IMU, odometer and GNSS readings with the sensors' error
 // models (pipeline/simulation/simulate_sensors.hpp), seeded, with the exact truth alongside; and its file
 // form, which the CLI reads back with column maps (examples/sim_imu.yaml, sim_odometer.yaml,
 // sim_gnss.yaml; io/sensor_csv.hpp).

@@ -1,6 +1,6 @@
 #pragma once
 // Sensor models of the simulator: IMU, odometer and GNSS readings generated from a ReferencePath
-// with the error models of the lecture, seeded and with every realised error returned as truth.
+// with the error models of trajectory/calibration/sensor_error_model.hpp, seeded and with every realised error returned as truth.
 //
 // IMU (Groves 2013, "Principles of GNSS, Inertial, and Multisensor Integrated Navigation Systems",
 // 2nd ed., sec. 4.4 "error characteristics", eqs. 4.16/4.17, without g-dependent gyro errors):
@@ -61,7 +61,7 @@ struct TriadErrorSpec {
   void validate(const char* prefix) const;
 };
 
-/// IMU error specification, with the two presets of the lecture. Numbers (1 sigma):
+/// IMU error specification, with two presets of typical grades (Groves 2013, table 4.1). Numbers (1 sigma):
 ///
 /// | quantity              | tactical (FOG / tactical MEMS) | consumer (automotive / phone MEMS) |
 /// |-----------------------|--------------------------------|------------------------------------|

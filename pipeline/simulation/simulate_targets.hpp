@@ -1,6 +1,6 @@
 #pragma once
 // Survey targets for simulation: spheres and planar black-and-white checkerboards, added to a
-// simulated scene, or simulated into a REAL scan ("targets simulated into real scans", issue 4):
+// simulated scene, or simulated into a REAL scan:
 // the scanner's own ray pattern is cast at the targets, the real points the targets occlude are
 // removed and the target returns (range noise, intensity from the pattern) are appended. Target
 // campaigns of later issues build on insert_targets.
@@ -61,7 +61,7 @@ int add_target(Scene& scene, const CheckerboardTarget& target);
 struct TargetInsertionOptions {
   ScanPattern pattern = LidarOptions::hdl32e().pattern();  ///< the rays of the scanner that made the scan
   Eigen::Isometry3d T_cloud_scanner = Eigen::Isometry3d::Identity();  ///< scanner origin and axes in the cloud frame
-  double range_noise_sigma_m = 0.002;  ///< [m], >= 0 (issue 4: scanner-like 2 mm)
+  double range_noise_sigma_m = 0.002;  ///< [m], >= 0 (a scanner-like 2 mm)
   double min_range_m = 0.0;            ///< target returns closer are not added [m], >= 0
   double max_range_m = 200.0;          ///< ... nor farther [m], > min_range_m
   IntensityModel intensity{1.0, 0.0, 0.0};  ///< match the scan's intensity units with `scale`

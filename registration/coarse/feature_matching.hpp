@@ -7,9 +7,8 @@
 // The search is exact and brute force: one pass over all source x target pairs finds each
 // source's nearest and second-nearest target and each target's nearest source together, in a
 // register-tiled, vectorised kernel (AVX-512, AVX2 or baseline x86-64, chosen at load time; all
-// give the same float distances). In 33 dimensions a KD-tree prunes little: for 2700 x 2700 FPFH
-// descriptors the pass takes ~5 ms with AVX-512 where two nanoflann searches took ~38 ms. Ties go
-// to the lower index; the output is identical for any thread count and ordered by source index.
+// give the same float distances). In 33 dimensions a KD-tree prunes little, so brute force wins
+// (docs/registration.md, coarse registration). Ties go to the lower index; the output is identical for any thread count and ordered by source index.
 
 #include "registration/coarse/fpfh.hpp"
 

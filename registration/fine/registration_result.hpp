@@ -42,7 +42,11 @@ struct RegistrationResult {
   Matrix6d information = Matrix6d::Zero();
   /// sigma0^2 * information^-1 (a posteriori), zero when degenerate.
   Matrix6d covariance = Matrix6d::Zero();
-  double sigma0 = 0.0;  ///< a posteriori unit-weight standard deviation sqrt(cost / (n - 6))
+  /// A posteriori unit-weight standard deviation sqrt(2 cost / (n dim - 6)): n inlier
+  /// correspondences of the final linear system with dim residual components each (1 plane, 3
+  /// point / GICP), cost = 1/2 their weighted sum of squares. NDT's score has no unit weight: its
+  /// sigma0 is inlier_rmse [m].
+  double sigma0 = 0.0;
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();  ///< local frame origin in input coordinates [m]
 
   /// Geometric stability (Gelfand et al. 2003): lambda_min / lambda_max of the point-to-plane

@@ -3,7 +3,7 @@
 // east in the north lane and west in the south lane, with an exact trajectory; the calibration used
 // to georeference is off by 0.3 deg in each of roll, pitch and yaw and by 5 cm in the lever arm.
 // Checked: the cost functor's Jacobian against central differences of plain georeferencing (at UTM
-// scale); recovery to 0.01 deg / 5 mm (issue 3) with sigmas and correlations, also at UTM
+// scale); recovery to 0.01 deg / 5 mm with sigmas and correlations, also at UTM
 // coordinates; lever arm z flagged
 // unobservable from level passes (and held, not fitted); a single pass and a purely planar scene
 // flagged degenerate.
@@ -205,7 +205,7 @@ TEST(BoresightCalibration, TwoOppositePassesRecoverBoresightAndLeverArm) {
 }
 
 TEST(BoresightCalibration, AtUtmScale) {
-  // The same drive with the street at E 500 000, N 5 400 000 (DESIGN.md: test at UTM scale): the
+  // The same drive with the street at E 500 000, N 5 400 000 (docs/design.md: test at UTM scale): the
   // residuals take world translations only as double differences, so nothing is lost.
   const Eigen::Vector3d utm(500000.0, 5400000.0, 300.0);
   StreetOptions so;

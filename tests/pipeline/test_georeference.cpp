@@ -427,7 +427,7 @@ TEST(Georeference, PoseCacheMatchesSlerpFiltersAndGaps) {
 }
 
 TEST(Georeference, TransformSpeed) {
-  // Measured, not asserted (DESIGN.md: speed lives in bench/); recorded for the closing note.
+  // Measured, not asserted (docs/design.md: speed lives in bench/).
   const Drive& d = identity_drive();
   const Georeferencer g(d.traj, d.T_body_scanner);
   GeoreferencedFrame f;

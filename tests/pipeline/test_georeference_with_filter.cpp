@@ -1,5 +1,5 @@
-// Issue 3, must-hold "with the trajectory filter's output from simulated GNSS/IMU/odometer, point
-// errors stay within 3 sigma of the propagated trajectory sigmas".
+// With the trajectory filter's output from simulated GNSS/IMU/odometer, georeferenced point errors
+// stay within 3 sigma of the propagated trajectory sigmas.
 //
 // A straight drive east at 10 m/s (pipeline/simulation/simulate.hpp, exact truth) feeds the INS filter and
 // smoother (fed and tuned as tests/trajectory/test_ins_simulated.cpp does: filter noise = simulated

@@ -6,7 +6,7 @@
 
 namespace georeg::test {
 
-/// GEOREG_LONG_TESTS=1 runs the issues' full real-data counts instead of the quick defaults.
+/// GEOREG_LONG_TESTS=1 runs the full real-data counts instead of the quick defaults.
 inline bool long_tests() {
   const char* v = std::getenv("GEOREG_LONG_TESTS");
   return v && std::string(v) == "1";

@@ -1,6 +1,5 @@
 #pragma once
-// On-the-fly calibration of dead-reckoning sensors from GNSS over long baselines (the lecture's
-// method): for each baseline the sensor's integrated quantity is compared with what GNSS says, and
+// On-the-fly calibration of dead-reckoning sensors from GNSS over long baselines: for each baseline the sensor's integrated quantity is compared with what GNSS says, and
 // the per-baseline values are averaged. The mean is the estimate; the standard deviation of the
 // per-baseline values, and that of the mean (sd / sqrt(n)), are its measure of reliability.
 //   - Odometer scale: GNSS path length / integrated odometer distance (the factor that corrects the

@@ -1,5 +1,6 @@
 #pragma once
-// The sensor error models of the lecture, applied at the edge where raw readings become
+// Sensor error models (Groves, "Principles of GNSS, Inertial, and Multisensor Integrated
+// Navigation Systems", 2nd ed., 2013, sec. 4.4), applied at the edge where raw readings become
 // measurements: a linear model  corrected = (1 + m) * raw + offset  for gyroscope, accelerometer
 // and odometer (m: scale error, unitless; offset in the reading's unit), the accelerometer
 // inclination correction  a = a_m - g * epsilon  for a sensor tilted by the small angle epsilon

@@ -63,7 +63,7 @@ Geodetic ecef_to_geodetic(const Ecef& p);
 /// "up" is the ellipsoid normal. R_ecef_enu is its transpose.
 Eigen::Matrix3d R_enu_ecef(const Geodetic& origin);
 
-/// A local ENU tangent frame with its stated geodetic origin (the `world` frame of DESIGN.md when
+/// A local ENU tangent frame with its stated geodetic origin (the `world` frame of docs/design.md when
 /// no UTM zone is used). Cartesian, not a map projection: the tangent plane leaves the ellipsoid
 /// (up = 7.8 cm at 1 km, 7.8 m at 10 km from the origin), so heights far out are not "h".
 class EnuFrame {

@@ -146,7 +146,7 @@ class HeadingSpeedYawRate final : public PlanarModel {
       d = v * dt * rot(phi) * Eigen::Vector2d(a.f1, a.f2);
       dd_domega = v * dt * dt * rot(phi) * Eigen::Vector2d(a.df1, a.df2);
     } else {
-      // Lecture's kinematic model: chord = v dt (cos, sin)(phi + omega dt / 2).
+      // The kinematic model: chord = v dt (cos, sin)(phi + omega dt / 2), mid-point heading.
       const double psi = phi + 0.5 * t;
       d = v * dt * Eigen::Vector2d(std::cos(psi), std::sin(psi));
       dd_domega = 0.5 * dt * kJ * d;

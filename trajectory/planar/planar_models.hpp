@@ -1,5 +1,5 @@
 #pragma once
-// Planar Kalman models of the geodetic lecture (kinematic models of a vehicle in a horizontal
+// Planar Kalman models of a land vehicle (kinematic models in a horizontal
 // frame: x east, y north [m]; heading phi counter-clockwise from east [rad], yaw rate
 // dphi/dt [rad/s], positive turning left = the "up" axis; phi is kept unwrapped).
 //
@@ -7,7 +7,7 @@
 //   T = df/dx        transition matrix (exact for the linear model, the EKF Jacobian otherwise),
 //   S = int_0^dt Phi(s) G ds
 //                    disturbance matrix: how a disturbance u_w held constant over the step enters the
-//                    state (lecture form x_{k+1} = T x_k + S w_k, e.g. S = [dt^2/2; dt] for the
+//                    state (the discrete form x_{k+1} = T x_k + S w_k, e.g. S = [dt^2/2; dt] for the
 //                    constant-velocity model),
 //   Q = int_0^dt Phi(s) G Q_c G^T Phi(s)^T ds
 //                    process noise of continuous white disturbances with spectral density Q_c
@@ -25,7 +25,7 @@
 //   circle_drive:        (x, y, phi, v, omega); constant speed and turn rate, integrated exactly along
 //                        the arc (x += v/omega (sin(phi + omega dt) - sin phi), ...), small random walks
 //                        on v and omega. Non-linear: EKF.
-//   standard_kinematic:  (x, y, phi, v, omega); the lecture's kinematic model x += v dt cos(phi +
+//   standard_kinematic:  (x, y, phi, v, omega); the kinematic (bicycle) model x += v dt cos(phi +
 //                        omega dt/2) (mid-point heading), v and omega random walks driven by white
 //                        acceleration and yaw acceleration. Non-linear: EKF.
 // Measurements (all models; Jacobians analytic, checked numerically in tests):

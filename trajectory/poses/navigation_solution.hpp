@@ -4,7 +4,7 @@
 // trajectory/poses/pose_trajectory_io.hpp), and its conversion to and from PoseTrajectory.
 //
 // Attitude convention (stated once, used by every reader, writer and evaluation in georeg):
-//   body  = x forward, y left, z up (FLU, DESIGN.md);
+//   body  = x forward, y left, z up (FLU, docs/design.md);
 //   level = the local-level east-north-up frame AT THE EPOCH'S POSITION (true north, up along the
 //           ellipsoid normal);
 //   roll, pitch, heading are the usual aerospace Z-Y-X (yaw-pitch-roll) Euler angles:

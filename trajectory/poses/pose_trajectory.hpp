@@ -13,7 +13,7 @@
 
 namespace georeg::trajectory {
 
-/// What `world` means for a trajectory (DESIGN.md: a projected CRS or a stated local ENU).
+/// What `world` means for a trajectory (docs/design.md: a projected CRS or a stated local ENU).
 struct WorldFrame {
   enum class Kind {
     Unspecified,  ///< e.g. a TUM/KITTI file: Cartesian, origin and orientation unknown

@@ -1,5 +1,5 @@
 #pragma once
-// Synchronisation of a stream to given epochs (DESIGN.md: synchronisation is explicit):
+// Synchronisation of a stream to given epochs (docs/design.md: synchronisation is explicit):
 //  - interpolate(): linear for vectors, SLERP for attitude quaternions (shortest path,
 //    Shoemake 1985, "Animating rotation with quaternion curves", SIGGRAPH), with explicit policies
 //    for epochs outside the stream's span and inside gaps longer than a limit;

@@ -1,7 +1,7 @@
 #pragma once
 // Time-stamp checks of one stream: rate, gaps, duplicates and non-monotonic steps. Faults are
 // reported, never repaired: a reordered or de-duplicated log hides a logger or clock problem
-// that the user must see (issue 5, item 4), and which record to keep is the caller's decision.
+// that the user must see, and which record to keep is the caller's decision.
 
 #include "trajectory/time/time_series.hpp"
 

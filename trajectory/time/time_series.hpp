@@ -1,5 +1,5 @@
 #pragma once
-// A stream of timestamped samples from one sensor, on its own clock. DESIGN.md: each sensor
+// A stream of timestamped samples from one sensor, on its own clock. docs/design.md: each sensor
 // stream keeps its own timestamps and synchronisation is explicit (trajectory/time/interpolation.hpp),
 // so a series never resamples or reorders itself; it only carries what was recorded.
 //
