@@ -1,6 +1,7 @@
 #include "pipeline/scan_registration/lidar_odometry_run.hpp"
 
 #include "core/constants.hpp"
+#include "core/format.hpp"
 #include "core/options.hpp"
 #include "io/error.hpp"
 #include "io/point_cloud_io.hpp"
@@ -155,13 +156,10 @@ std::string summary_text(const LidarOdometryJob& job, const LidarOdometryRun& ru
     min_fitness = std::min(min_fitness, f.registration.fitness);
   }
   const Eigen::Vector3d end = run.frames.back().T_world_sensor.translation();
-  char buf[1024];
-  std::snprintf(buf, sizeof buf,
-                "georeg odometry: %zu scans -> %s\n  %.1f ms/scan, min fitness %.3f, %zu failed, final gate %.2f m, "
+  return format("georeg odometry: %zu scans -> %s\n  %.1f ms/scan, min fitness %.3f, %zu failed, final gate %.2f m, "
                 "odometry end (%.3f, %.3f, %.3f) m, fusion: %s\n",
                 run.frames.size(), job.out.c_str(), sum_ms / static_cast<double>(run.frames.size()), min_fitness, failed,
                 run.frames.back().gate_m, end.x(), end.y(), end.z(), run.fusion.c_str());
-  return buf;
 }
 
 }  // namespace georeg::pipeline

@@ -2,6 +2,7 @@
 
 #include "core/constants.hpp"
 #include "core/enum_names.hpp"
+#include "core/format.hpp"
 #include "core/options.hpp"
 #include "io/error.hpp"
 #include "io/json_file.hpp"
@@ -178,14 +179,11 @@ std::string summary_text(const RegisterPairJob& job, const RegisterPairOutcome& 
   s += "georeg register (" + std::string(registration::to_string(job.fine.method)) + "): " + r.brief_report() + "\n";
   const Eigen::Vector3d t = r.T_target_source.translation();
   const double angle_deg = Eigen::AngleAxisd(r.T_target_source.linear()).angle() * 180.0 / kPi;
-  char line[256];
-  std::snprintf(line, sizeof line, "  T_target_source: rotation %.4f deg, translation (%.4f, %.4f, %.4f) m\n",
-                angle_deg, t.x(), t.y(), t.z());
-  s += line;
+  s += format("  T_target_source: rotation %.4f deg, translation (%.4f, %.4f, %.4f) m\n", angle_deg, t.x(), t.y(),
+              t.z());
   double total = 0.0;
   for (const auto& stage : r.timing_ms) total += stage.second;
-  std::snprintf(line, sizeof line, "  time %.1f ms; wrote %s\n", total, job.out.c_str());
-  s += line;
+  s += format("  time %.1f ms; wrote %s\n", total, job.out.c_str());
   if (!r.converged) s += "  warning: not converged: " + r.message + "\n";
   return s;
 }

@@ -9,7 +9,15 @@
 namespace georeg::trajectory {
 
 namespace {
-
+/// A world point (easting, northing, height [m]) of a UTM world frame as a UTM coordinate.
+Utm utm_point(const UtmZone& zone, const Eigen::Vector3d& p) {
+  Utm u;
+  u.zone = zone;
+  u.easting_m = p.x();
+  u.northing_m = p.y();
+  u.height_m = p.z();
+  return u;
+}
 
 Eigen::Matrix3d Rz(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
 Eigen::Matrix3d Ry(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix(); }
@@ -38,12 +46,7 @@ EcefPose world_to_ecef(const WorldFrame& w, const Eigen::Vector3d& p) {
       return {frame.to_ecef(Enu{p}), frame.R_enu_ecef().transpose()};
     }
     case WorldFrame::Kind::Utm: {
-      Utm u;
-      u.zone = w.zone;
-      u.easting_m = p.x();
-      u.northing_m = p.y();
-      u.height_m = p.z();
-      const Geodetic g = utm_to_geodetic(u);
+      const Geodetic g = utm_to_geodetic(utm_point(w.zone, p));
       const double gamma = geodetic_to_utm(g, w.zone.number).convergence_rad;
       // Grid north lies gamma clockwise of true north: R_enu_grid = Rz(-gamma).
       return {geodetic_to_ecef(g), R_enu_ecef(g).transpose() * Rz(-gamma)};
@@ -124,12 +127,7 @@ Eigen::Matrix3d R_world_level(const WorldFrame& world, const Eigen::Vector3d& p_
     case WorldFrame::Kind::Unspecified:
       return Eigen::Matrix3d::Identity();
     case WorldFrame::Kind::Utm: {
-      Utm u;
-      u.zone = world.zone;
-      u.easting_m = p_world.x();
-      u.northing_m = p_world.y();
-      u.height_m = p_world.z();
-      return Rz(geodetic_to_utm(utm_to_geodetic(u), world.zone.number).convergence_rad);
+      return Rz(geodetic_to_utm(utm_to_geodetic(utm_point(world.zone, p_world)), world.zone.number).convergence_rad);
     }
     case WorldFrame::Kind::LocalEnu: {
       const EnuFrame frame(world.origin);
