@@ -72,6 +72,7 @@ Keypoints describe(const io::PointCloud& cloud, const Eigen::Vector3d& origin, c
   NormalOptions no;
   no.radius = o.normal_radius;
   no.max_neighbors = o.normal_max_neighbors;
+  no.orientation = o.normal_orientation;
   no.viewpoint = viewpoint - origin;
   no.threads = o.threads;
   const std::vector<Eigen::Vector3d> normals = estimate_normals(tree, no);

@@ -23,6 +23,9 @@ struct CoarseOptions {
   int normal_max_neighbors = 30;
   double feature_radius = 2.5;    ///< FPFH radius [m], about 5 voxel edges
   int feature_max_neighbors = 100;
+  /// TowardViewpoint: the viewpoints below are the scanners' positions in each cloud's frame;
+  /// AwayFromLocalCentroid: no viewpoint needed, the signs follow each cloud's shape.
+  NormalOrientation normal_orientation = NormalOrientation::TowardViewpoint;
   Eigen::Vector3d source_viewpoint = Eigen::Vector3d::Zero();  ///< scanner position, source frame [m]
   Eigen::Vector3d target_viewpoint = Eigen::Vector3d::Zero();  ///< scanner position, target frame [m]
   MatchingOptions matching;

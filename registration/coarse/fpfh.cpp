@@ -30,23 +30,57 @@ bool is_empty_descriptor(const FpfhDescriptor& d) {
   return std::all_of(d.begin(), d.end(), [](float v) { return v == 0.0f; });
 }
 
+namespace {
+
+/// The sign rule of NormalOrientation::AwayFromLocalCentroid for the normal `nrm` of point i:
+/// +1 keeps it, -1 flips it. `idx` / `d2` are scratch of at least 30 * max_neighbors entries.
+double sign_away_from_local_centroid(const KdTree& tree, std::size_t i, const Eigen::Vector3d& nrm,
+                                     std::size_t max_neighbors, const Eigen::Vector3d& cloud_centroid,
+                                     std::vector<std::uint32_t>& idx, std::vector<double>& d2) {
+  const std::vector<Eigen::Vector3d>& points = tree.points();
+  const Eigen::Vector3d& p = points[i];
+  for (const std::size_t factor : {3, 10, 30}) {
+    const std::size_t found = tree.knn_unordered(p, factor * max_neighbors, idx.data(), d2.data());
+    Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+    for (std::size_t j = 0; j < found; ++j) offset += points[idx[j]] - p;
+    offset /= static_cast<double>(std::max<std::size_t>(found, 1));
+    const double along = nrm.dot(offset);
+    if (std::abs(along) > 0.05 * offset.norm()) return along > 0.0 ? -1.0 : 1.0;
+  }
+  return nrm.dot(cloud_centroid - p) > 0.0 ? -1.0 : 1.0;
+}
+
+Eigen::Vector3d centroid(const std::vector<Eigen::Vector3d>& points) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : points) sum += p;
+  return points.empty() ? sum : Eigen::Vector3d(sum / static_cast<double>(points.size()));
+}
+
+}  // namespace
+
 std::vector<Eigen::Vector3d> estimate_normals(const KdTree& tree, const NormalOptions& options) {
   validate_as("NormalOptions", options);
   const std::vector<Eigen::Vector3d>& points = tree.points();
   const long n = static_cast<long>(points.size());
   const std::size_t k = static_cast<std::size_t>(options.max_neighbors);
   const double r2 = options.radius * options.radius;
+  const bool by_shape = options.orientation == NormalOrientation::AwayFromLocalCentroid;
+  const Eigen::Vector3d cloud_centroid = by_shape ? centroid(points) : Eigen::Vector3d::Zero();
   std::vector<Eigen::Vector3d> normals(points.size(), Eigen::Vector3d::Zero());
 #pragma omp parallel num_threads(options.threads)
   {
-    std::vector<std::uint32_t> idx(k);
-    std::vector<double> d2(k);
+    std::vector<std::uint32_t> idx(by_shape ? 30 * k : k);
+    std::vector<double> d2(idx.size());
 #pragma omp for schedule(static)
     for (long i = 0; i < n; ++i) {
       const std::size_t found = tree.knn_unordered(points[i], k, idx.data(), d2.data(), r2);
       if (found < 3) continue;
       Eigen::Vector3d nrm = plane_normal(neighbourhood_covariance(points, points[i], idx.data(), found));
-      if (nrm.dot(options.viewpoint - points[i]) < 0.0) nrm = -nrm;
+      if (by_shape) {
+        nrm *= sign_away_from_local_centroid(tree, static_cast<std::size_t>(i), nrm, k, cloud_centroid, idx, d2);
+      } else if (nrm.dot(options.viewpoint - points[i]) < 0.0) {
+        nrm = -nrm;
+      }
       normals[i] = nrm;
     }
   }

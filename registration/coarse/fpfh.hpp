@@ -39,9 +39,17 @@ inline constexpr int kFpfhBins = 11;           ///< per angle (Rusu 2009: 11 bin
 inline constexpr int kFpfhDim = 3 * kFpfhBins; ///< 33
 using FpfhDescriptor = std::array<float, kFpfhDim>;
 
+/// How a normal's sign is chosen: towards the scanner (its position in the cloud's frame must be
+/// known), or from the cloud's own shape, which moves with the cloud: the normal points away from
+/// the centroid of its k nearest points, k growing (3, 10, 30 times max_neighbors) until that
+/// centroid lies clearly off the tangent plane (5 % of its distance), else away from the whole
+/// cloud's centroid. Either rule must be used for both clouds of a pair.
+enum class NormalOrientation { TowardViewpoint, AwayFromLocalCentroid };
+
 struct NormalOptions {
   double radius = 1.0;        ///< neighbourhood radius [m] (> 0)
   int max_neighbors = 30;     ///< at most this many nearest within the radius (>= 3)
+  NormalOrientation orientation = NormalOrientation::TowardViewpoint;
   Eigen::Vector3d viewpoint = Eigen::Vector3d::Zero();  ///< normals face this point [m, cloud frame]
   int threads = 1;
   void validate() const;  ///< throws std::invalid_argument naming the bad field

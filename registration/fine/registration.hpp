@@ -66,7 +66,6 @@ struct RegistrationOptions {
 
   int threads = 1;
 
-  /// Empty if valid, else names the first bad field and why.
   void validate() const;  ///< throws std::invalid_argument naming the bad field
 };
 

@@ -37,7 +37,6 @@ struct PoseGraphOptions {
   int max_iterations = 20;
   double step_eps = 1e-8;  ///< stop when the largest increment component is below this [rad, m]
 
-  /// Empty if valid, else names the bad field.
   void validate() const;  ///< throws std::invalid_argument naming the bad field
 };
 

@@ -21,7 +21,6 @@ struct AdaptiveThresholdOptions {
   double min_motion = 0.1;         ///< [m] frames moving less are not counted (KISS-ICP default)
   double max_range = 100.0;        ///< [m] r_max of the point-displacement bound
 
-  /// Empty if valid, else names the bad field.
   void validate() const;  ///< throws std::invalid_argument naming the bad field
 };
 

@@ -30,7 +30,6 @@ struct DeskewOptions {
   bool clockwise = true;          ///< azimuth timing: sensor turns clockwise seen from above (+z)
   double reference_fraction = 0.5;  ///< s_ref in [0, 1]: sweep instant the output frame belongs to
 
-  /// Empty if valid, else names the bad field.
   void validate() const;  ///< throws std::invalid_argument naming the bad field
 };
 

@@ -46,7 +46,6 @@ struct OdometryOptions {
   DeskewOptions deskew_options;
 
   static RegistrationOptions default_registration();
-  /// Empty if valid, else names the first bad field.
   void validate() const;  ///< throws std::invalid_argument naming the bad field
 };
 

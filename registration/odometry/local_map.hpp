@@ -24,7 +24,6 @@ struct LocalMapOptions {
   int max_points_per_voxel = 20;   ///< KISS-ICP default
   double max_range = 100.0;        ///< [m] voxels farther than this from the sensor are removed
 
-  /// Empty if valid, else names the bad field.
   void validate() const;  ///< throws std::invalid_argument naming the bad field
 };
 

@@ -25,7 +25,6 @@ struct FusionOptions {
   double failed_sigma_m = 1.0;
   PoseGraphOptions graph;
 
-  /// Empty if valid, else names the bad field.
   void validate() const;  ///< throws std::invalid_argument naming the bad field
 };
 
