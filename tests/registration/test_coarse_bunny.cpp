@@ -153,7 +153,7 @@ TEST(StanfordBunny, EveryOverlappingPairFromRandomStarts) {
       coarse_ms.push_back(r.coarse.time_ms);
       coarse_valid += r.coarse.valid;
       // Errors in the scans' own frames (estimate * P against the reference), as in
-      // test_coarse_registration.cpp; a failed coarse stage is a failed run.
+      // test_coarse_to_fine.cpp; a failed coarse stage is a failed run.
       const test::PoseError ec = test::pose_error(r.coarse.T_target_source * P, T_ref);
       const test::PoseError e = test::pose_error(r.fine.T_target_source * P, T_ref);
       const bool good = r.coarse.valid && e.rotation_deg < 2.0 && e.translation_m < 0.002;
