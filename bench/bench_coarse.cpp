@@ -3,7 +3,7 @@
 // thread, on the same features, from N seeded random starts of the source:
 //   - 3DMatch pair: rotation uniform on SO(3), translation up to 3 m;
 //   - HDL-32E pair: yaw in +-180 deg, roll and pitch in +-10 deg, offset up to 10 m;
-// the distributions and seeds of test_coarse_registration.cpp, so the same starts.
+// the distributions and seeds of test_coarse_to_fine.cpp, so the same starts.
 //
 // Same features: for every start georeg computes the voxel keypoints, normals and FPFH descriptors
 // of the moved source and of the target once (its coarse_register pipeline, radii 2 and 5 voxels);

@@ -130,25 +130,38 @@ static void trajectory_section(const DemoOptions& options, nlohmann::json& repor
   progress("trajectory: horizontal RMS " + fmt("%.2f", m.ate_h_rms_m) + " m vs the comma2k19 reference");
 }
 
-std::string run_demo(const DemoOptions& options, const std::function<void(const std::string&)>& progress) {
+namespace {
+
+/// The HDL-32E frame pair and its published reference pose.
+struct FramePair {
+  std::string dir;
+  io::PointCloud source, target;
+  Eigen::Isometry3d reference;
+};
+
+FramePair read_frame_pair(const std::string& data_dir) {
   namespace fs = std::filesystem;
-  const std::string pair_dir = options.data_dir + "/pointclouds/hdl32_lidar_pair_koide/small_gicp/";
+  const std::string pair_dir = data_dir + "/pointclouds/hdl32_lidar_pair_koide/small_gicp/";
   if (!fs::exists(pair_dir + "source.ply")) {
     throw io::InputError(pair_dir + "source.ply", "",
                          "demo data not found; set GEOREG_DATA or run scripts/fetch-data.sh");
   }
-  const io::PointCloud source = io::read_point_cloud(pair_dir + "source.ply");
-  const io::PointCloud target = io::read_point_cloud(pair_dir + "target.ply");
-  const Eigen::Isometry3d reference = io::read_transform_text(pair_dir + "T_target_source.txt");
-  progress("read HDL-32E pair: " + std::to_string(source.size()) + " + " + std::to_string(target.size()) + " points");
+  FramePair pair;
+  pair.dir = pair_dir;
+  pair.source = io::read_point_cloud(pair_dir + "source.ply");
+  pair.target = io::read_point_cloud(pair_dir + "target.ply");
+  pair.reference = io::read_transform_text(pair_dir + "T_target_source.txt");
+  return pair;
+}
 
-  nlohmann::json report;
-  report["data"] = pair_dir;
+/// Every fine registration method from identity with the defaults: one table row each.
+void methods_section(const FramePair& pair, const DemoOptions& options, nlohmann::json& report, std::ostringstream& md,
+                     const std::function<void(const std::string&)>& progress) {
+  report["data"] = pair.dir;
   report["reference"] = "T_target_source.txt (the author's registration result, not survey truth)";
-  std::ostringstream md;
   md << "# georeg demo report\n\n"
-     << "Pairwise fine registration of a real Velodyne HDL-32E frame pair (" << source.size() << " / "
-     << target.size() << " points, `" << pair_dir << "`), each method started from identity with "
+     << "Pairwise fine registration of a real Velodyne HDL-32E frame pair (" << pair.source.size() << " / "
+     << pair.target.size() << " points, `" << pair.dir << "`), each method started from identity with "
      << "georeg's defaults (0.25 m voxels, 1 m final gate, 3-level pyramid), " << options.threads
      << " thread(s). Errors are against the pair's published reference pose, itself a registration "
      << "result: PCL, Open3D and small_gicp land 0.1-0.8 deg and 1-3 cm from it.\n\n"
@@ -160,8 +173,9 @@ std::string run_demo(const DemoOptions& options, const std::function<void(const 
     reg::RegistrationOptions opt;
     opt.method = m;
     opt.threads = options.threads;
-    const reg::RegistrationResult r = reg::register_clouds(source, target, Eigen::Isometry3d::Identity(), opt);
-    const PoseError e = pose_error(r.T_target_source, reference);
+    const reg::RegistrationResult r =
+        reg::register_clouds(pair.source, pair.target, Eigen::Isometry3d::Identity(), opt);
+    const PoseError e = pose_error(r.T_target_source, pair.reference);
     const double sr = std::sqrt(r.covariance.topLeftCorner<3, 3>().trace()) * 180.0 / kPi;
     const double st = std::sqrt(r.covariance.bottomRightCorner<3, 3>().trace()) * 1000.0;
     nlohmann::json j = registration_json(r, opt);
@@ -176,8 +190,11 @@ std::string run_demo(const DemoOptions& options, const std::function<void(const 
   }
   md << "\nsigma: square root of the trace of the rotation / translation block of the a posteriori "
         "covariance (sigma0^2 H^-1). It describes the noise of the fit, not the bias of a wrong match.\n";
+}
 
-  // Robustness: seeded random starts around the reference.
+/// Robustness: GICP from seeded random starts around the reference.
+void robustness_section(const FramePair& pair, const DemoOptions& options, nlohmann::json& report,
+                        std::ostringstream& md, const std::function<void(const std::string&)>& progress) {
   std::mt19937 rng(20261214);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   int ok = 0;
@@ -188,8 +205,8 @@ std::string run_demo(const DemoOptions& options, const std::function<void(const 
     P.translation() = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 5.0;
     reg::RegistrationOptions opt;
     opt.threads = options.threads;
-    const reg::RegistrationResult r = reg::register_clouds(source, target, reference * P, opt);
-    const PoseError e = pose_error(r.T_target_source, reference);
+    const reg::RegistrationResult r = reg::register_clouds(pair.source, pair.target, pair.reference * P, opt);
+    const PoseError e = pose_error(r.T_target_source, pair.reference);
     ok += e.rotation_deg < 1.0 && e.translation_m < 0.05;
   }
   report["robustness"] = {{"method", "gicp"},
@@ -202,16 +219,32 @@ std::string run_demo(const DemoOptions& options, const std::function<void(const 
      << ok << " of " << options.random_starts << " end within 1 deg / 5 cm of the reference. "
      << "(PCL and small_gicp GICP succeed in <= 25 % of such starts.)\n";
   progress("robustness: " + std::to_string(ok) + "/" + std::to_string(options.random_starts) + " GICP starts converged");
-  coarse_section(source, target, reference, options, report, md, progress);
-  trajectory_section(options, report, md, progress);
+}
 
-  fs::create_directories(options.out_dir);
-  const std::string md_path = options.out_dir + "/report.md";
-  io::write_json_file(options.out_dir + "/report.json", report);
+/// Writes report.json and report.md into out_dir; returns the Markdown path.
+std::string write_report(const std::string& out_dir, const nlohmann::json& report, const std::ostringstream& md) {
+  std::filesystem::create_directories(out_dir);
+  const std::string md_path = out_dir + "/report.md";
+  io::write_json_file(out_dir + "/report.json", report);
   io::AtomicFile file(md_path);
   file.stream() << md.str();
   file.commit();
   return md_path;
+}
+
+}  // namespace
+
+std::string run_demo(const DemoOptions& options, const std::function<void(const std::string&)>& progress) {
+  const FramePair pair = read_frame_pair(options.data_dir);
+  progress("read HDL-32E pair: " + std::to_string(pair.source.size()) + " + " + std::to_string(pair.target.size()) +
+           " points");
+  nlohmann::json report;
+  std::ostringstream md;
+  methods_section(pair, options, report, md, progress);
+  robustness_section(pair, options, report, md, progress);
+  coarse_section(pair.source, pair.target, pair.reference, options, report, md, progress);
+  trajectory_section(options, report, md, progress);
+  return write_report(options.out_dir, report, md);
 }
 
 }  // namespace georeg::pipeline

@@ -13,10 +13,12 @@
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <unordered_set>
@@ -269,11 +271,12 @@ std::array<bool, 6> observable_subset(const CalibrationMatrix& N, double sigma0,
   }
 }
 
-/// One Ceres solve over the correspondences, parameters outside `estimated` held constant.
-ceres::Solver::Summary solve(const std::vector<Correspondence>& cs, const std::vector<PassObservations>& passes,
-                             const std::array<bool, 6>& estimated, const BoresightCalibrationOptions& o,
-                             CalibrationVector& theta, ceres::Problem& problem) {
-  ceres::LossFunction* loss = new ceres::CauchyLoss(o.robust_scale_m);  // owned by the problem
+/// Adds every correspondence's cost (Cauchy-robustified) to `problem`, parameters outside
+/// `estimated` held constant: the problem of the solve and of its covariance alike.
+void add_calibration_problem(const std::vector<Correspondence>& cs, const std::vector<PassObservations>& passes,
+                             const std::array<bool, 6>& estimated, double robust_scale_m, CalibrationVector& theta,
+                             ceres::Problem& problem) {
+  ceres::LossFunction* loss = new ceres::CauchyLoss(robust_scale_m);  // owned by the problem
   for (const Correspondence& c : cs)
     problem.AddResidualBlock(passes[c.pass_j].cost(passes[c.pass_i].obs[c.i], c.j), loss, theta.data());
   std::vector<int> fixed;
@@ -284,6 +287,13 @@ ceres::Solver::Summary solve(const std::vector<Correspondence>& cs, const std::v
   } else if (!fixed.empty()) {
     problem.SetManifold(theta.data(), new ceres::SubsetManifold(6, fixed));
   }
+}
+
+/// One Ceres solve over the correspondences, parameters outside `estimated` held constant.
+ceres::Solver::Summary solve(const std::vector<Correspondence>& cs, const std::vector<PassObservations>& passes,
+                             const std::array<bool, 6>& estimated, const BoresightCalibrationOptions& o,
+                             CalibrationVector& theta, ceres::Problem& problem) {
+  add_calibration_problem(cs, passes, estimated, o.robust_scale_m, theta, problem);
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;
   so.max_num_iterations = o.max_solver_iterations;
@@ -344,16 +354,20 @@ double detail::pair_residual(const CalibrationObservation& i, const CalibrationO
   return evaluate(make_cost(i, plane, 1, n), theta, jacobian);
 }
 
-BoresightCalibrationResult calibrate_boresight(const std::vector<CalibrationPass>& passes,
-                                               const ScannerCalibration& initial,
-                                               const BoresightCalibrationOptions& options) {
-  options.validate();
-  initial.validate();
-  const auto start = std::chrono::steady_clock::now();
+namespace {
+
+/// A calibration run: the result being filled, the passes' observations and their k-d trees.
+struct CalibrationRun {
+  const BoresightCalibrationOptions& options;
+  std::chrono::steady_clock::time_point start;
   BoresightCalibrationResult res;
-  res.theta = to_vector(initial);
-  res.calibration = initial;
-  const auto finish = [&](std::string why) {
+  std::vector<PassObservations> obs;
+  std::vector<std::unique_ptr<registration::KdTree>> trees;
+  std::array<bool, 6> estimated;
+  std::vector<Correspondence> cs;
+
+  /// The result with its termination reason, calibration, validity and run time.
+  BoresightCalibrationResult finish(std::string why) {
     res.termination = std::move(why);
     res.calibration = from_vector(res.theta);
     res.calibration.boresight_sigma_rad = res.sigma.head<3>();
@@ -361,112 +375,144 @@ BoresightCalibrationResult calibrate_boresight(const std::vector<CalibrationPass
     res.valid = res.converged && !res.degenerate && res.sigma.maxCoeff() > 0.0;
     res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return res;
-  };
-  if (passes.size() < 2) {
-    res.degenerate = true;
-    for (int k = 0; k < 6; ++k)
-      if (options.estimate[k]) res.unobservable.push_back(calibration_parameter_names()[k]);
-    return finish("degenerate: " + std::to_string(passes.size()) +
-                  " pass(es); relative calibration needs >= 2 overlapping passes");
   }
 
-  std::vector<PassObservations> obs;
-  for (const CalibrationPass& p : passes) {
-    obs.push_back(collect(p, initial, options));
-    res.observations += obs.back().obs.size();
-    if (obs.back().obs.size() < static_cast<std::size_t>(options.num_neighbors)) {
-      res.degenerate = true;
-      return finish("degenerate: " + (p.name.empty() ? "pass " + std::to_string(obs.size() - 1) : p.name) +
-                    " has " + std::to_string(obs.back().obs.size()) + " usable points (range window, time)");
-    }
-  }
-  std::vector<std::unique_ptr<registration::KdTree>> trees(obs.size());
-
-  std::array<bool, 6> estimated = options.estimate;
-  const double shrink = std::pow(options.final_gate_m / options.initial_gate_m,
-                                 1.0 / std::max(1, std::min(options.max_outer_iterations - 1, 4)));
-  double gate = options.initial_gate_m;
-  std::vector<Correspondence> cs;
-  for (int it = 0; it < options.max_outer_iterations; ++it) {
-    for (std::size_t p = 0; p < obs.size(); ++p) update_geometry(obs[p], res.theta, options, trees[p]);
-    cs = correspond(obs, trees, gate, std::cos(options.max_normal_angle_rad));
-    res.iterations = it + 1;
-    res.correspondences = cs.size();
-    if (cs.size() < 6) {
-      res.degenerate = true;
-      return finish("degenerate: " + std::to_string(cs.size()) + " correspondences between the passes (no overlap?)");
-    }
-    const Normal ne = normal_equations(cs, obs, res.theta, options.robust_scale_m);
-    if (it == 0) {
-      res.initial_rmse_m = ne.rmse;
-      // Decide observability on the first round's geometry, before anything is fitted, so an
-      // unobservable parameter is never moved by noise (header comment).
-      const std::array<bool, 6> obsv = observable_subset(ne.N, options.robust_scale_m, options.estimate, options);
-      for (int k = 0; k < 6; ++k) {
-        estimated[k] = obsv[k];
-        if (options.estimate[k] && !obsv[k]) res.unobservable.push_back(calibration_parameter_names()[k]);
+  /// Each pass's voxel-subsampled observations; a reason to stop if one has too few.
+  std::optional<std::string> collect_passes(const std::vector<CalibrationPass>& passes,
+                                            const ScannerCalibration& initial) {
+    for (const CalibrationPass& p : passes) {
+      obs.push_back(collect(p, initial, options));
+      res.observations += obs.back().obs.size();
+      if (obs.back().obs.size() < static_cast<std::size_t>(options.num_neighbors)) {
+        res.degenerate = true;
+        return "degenerate: " + (p.name.empty() ? "pass " + std::to_string(obs.size() - 1) : p.name) + " has " +
+               std::to_string(obs.back().obs.size()) + " usable points (range window, time)";
       }
-      res.degenerate = !res.unobservable.empty();
     }
-    const CalibrationVector before = res.theta;
+    trees.resize(obs.size());
+    return std::nullopt;
+  }
+
+  /// Decides observability on the first round's geometry, before anything is fitted, so an
+  /// unobservable parameter is never moved by noise (header comment).
+  void decide_observability(const Normal& ne) {
+    const std::array<bool, 6> obsv = observable_subset(ne.N, options.robust_scale_m, options.estimate, options);
+    for (int k = 0; k < 6; ++k) {
+      estimated[k] = obsv[k];
+      if (options.estimate[k] && !obsv[k]) res.unobservable.push_back(calibration_parameter_names()[k]);
+    }
+    res.degenerate = !res.unobservable.empty();
+  }
+
+  /// Outer iterations: geometry at the current theta, correspondences within a gate shrinking
+  /// geometrically to final_gate_m, one solve; until the step is small at the final gate. A reason
+  /// to stop if the passes do not overlap.
+  std::optional<std::string> iterate() {
+    estimated = options.estimate;
+    const double shrink = std::pow(options.final_gate_m / options.initial_gate_m,
+                                   1.0 / std::max(1, std::min(options.max_outer_iterations - 1, 4)));
+    double gate = options.initial_gate_m;
+    for (int it = 0; it < options.max_outer_iterations; ++it) {
+      for (std::size_t p = 0; p < obs.size(); ++p) update_geometry(obs[p], res.theta, options, trees[p]);
+      cs = correspond(obs, trees, gate, std::cos(options.max_normal_angle_rad));
+      res.iterations = it + 1;
+      res.correspondences = cs.size();
+      if (cs.size() < 6) {
+        res.degenerate = true;
+        return "degenerate: " + std::to_string(cs.size()) + " correspondences between the passes (no overlap?)";
+      }
+      const Normal ne = normal_equations(cs, obs, res.theta, options.robust_scale_m);
+      if (it == 0) {
+        res.initial_rmse_m = ne.rmse;
+        decide_observability(ne);
+      }
+      const CalibrationVector before = res.theta;
+      ceres::Problem problem;
+      solve(cs, obs, estimated, options, res.theta, problem);
+      const CalibrationVector step = res.theta - before;
+      gate = std::max(options.final_gate_m, gate * shrink);
+      if (step.head<3>().cwiseAbs().maxCoeff() < options.convergence_rad &&
+          step.tail<3>().cwiseAbs().maxCoeff() < options.convergence_m && gate <= options.final_gate_m) {
+        res.converged = true;
+        break;
+      }
+    }
+    return std::nullopt;
+  }
+
+  /// sigma0, RMSE, information and observability at the solution, on the last correspondences.
+  Normal final_statistics() {
+    const Normal ne = normal_equations(cs, obs, res.theta, options.robust_scale_m);
+    res.sigma0_m = ne.sigma0;
+    res.final_rmse_m = ne.rmse;
+    res.information = ne.sigma0 > 0.0 ? CalibrationMatrix(ne.N / (ne.sigma0 * ne.sigma0)) : ne.N;
+    res.observable = observable_subset(ne.N, options.robust_scale_m, {true, true, true, true, true, true}, options);
+    res.estimated = estimated;
+    return ne;
+  }
+
+  /// Covariance by Ceres (robustified Jacobian, as the solve weighted it), scaled by sigma0^2;
+  /// false if nothing is estimated or Ceres cannot compute it.
+  bool covariance(double sigma0) {
     ceres::Problem problem;
-    solve(cs, obs, estimated, options, res.theta, problem);
-    const CalibrationVector step = res.theta - before;
-    gate = std::max(options.final_gate_m, gate * shrink);
-    if (step.head<3>().cwiseAbs().maxCoeff() < options.convergence_rad &&
-        step.tail<3>().cwiseAbs().maxCoeff() < options.convergence_m && gate <= options.final_gate_m) {
-      res.converged = true;
-      break;
-    }
-  }
-
-  // Final figures at the solution, on the last correspondences.
-  const Normal ne = normal_equations(cs, obs, res.theta, options.robust_scale_m);
-  res.sigma0_m = ne.sigma0;
-  res.final_rmse_m = ne.rmse;
-  res.information = ne.sigma0 > 0.0 ? CalibrationMatrix(ne.N / (ne.sigma0 * ne.sigma0)) : ne.N;
-  res.observable = observable_subset(ne.N, options.robust_scale_m, {true, true, true, true, true, true}, options);
-  res.estimated = estimated;
-
-  // Covariance by Ceres (robustified Jacobian, as the solve weighted it), scaled by sigma0^2.
-  ceres::Problem problem;
-  {
-    ceres::LossFunction* loss = new ceres::CauchyLoss(options.robust_scale_m);
-    for (const Correspondence& c : cs)
-      problem.AddResidualBlock(obs[c.pass_j].cost(obs[c.pass_i].obs[c.i], c.j), loss, res.theta.data());
-    std::vector<int> fixed;
-    for (int k = 0; k < 6; ++k)
-      if (!estimated[k]) fixed.push_back(k);
-    if (fixed.size() == 6) problem.SetParameterBlockConstant(res.theta.data());
-    else if (!fixed.empty()) problem.SetManifold(res.theta.data(), new ceres::SubsetManifold(6, fixed));
-  }
-  bool have_cov = false;
-  if (std::find(estimated.begin(), estimated.end(), true) != estimated.end()) {
+    add_calibration_problem(cs, obs, estimated, options.robust_scale_m, res.theta, problem);
+    if (std::find(estimated.begin(), estimated.end(), true) == estimated.end()) return false;
     ceres::Covariance::Options co;
     co.algorithm_type = ceres::DENSE_SVD;
     co.num_threads = options.threads;
     ceres::Covariance cov(co);
     std::vector<std::pair<const double*, const double*>> blocks = {{res.theta.data(), res.theta.data()}};
-    if (cov.Compute(blocks, &problem)) {
-      CalibrationMatrix C;
-      cov.GetCovarianceBlock(res.theta.data(), res.theta.data(), C.data());  // row-major; C is symmetric
-      res.covariance = ne.sigma0 * ne.sigma0 * C;
-      have_cov = true;
+    if (!cov.Compute(blocks, &problem)) return false;
+    CalibrationMatrix C;
+    cov.GetCovarianceBlock(res.theta.data(), res.theta.data(), C.data());  // row-major; C is symmetric
+    res.covariance = sigma0 * sigma0 * C;
+    return true;
+  }
+
+  /// Sigmas and correlations from the covariance (a zero sigma leaves its correlations 0, 1 on the diagonal).
+  void sigmas_and_correlations() {
+    for (int k = 0; k < 6; ++k) res.sigma[k] = std::sqrt(std::max(0.0, res.covariance(k, k)));
+    for (int a = 0; a < 6; ++a)
+      for (int b = 0; b < 6; ++b)
+        res.correlation(a, b) = res.sigma[a] > 0.0 && res.sigma[b] > 0.0
+                                    ? res.covariance(a, b) / (res.sigma[a] * res.sigma[b]) : (a == b ? 1.0 : 0.0);
+  }
+
+  std::string termination(bool have_cov) const {
+    std::ostringstream why;
+    why << (res.converged ? "converged" : "outer iteration limit") << " after " << res.iterations << " rounds";
+    if (!have_cov) why << "; covariance not computed";
+    if (res.degenerate) {
+      why << "; degenerate: not observable from these passes (held at initial):";
+      for (const std::string& n : res.unobservable) why << ' ' << n;
     }
+    return why.str();
   }
-  for (int k = 0; k < 6; ++k) res.sigma[k] = std::sqrt(std::max(0.0, res.covariance(k, k)));
-  for (int a = 0; a < 6; ++a)
-    for (int b = 0; b < 6; ++b)
-      res.correlation(a, b) = res.sigma[a] > 0.0 && res.sigma[b] > 0.0
-                                  ? res.covariance(a, b) / (res.sigma[a] * res.sigma[b]) : (a == b ? 1.0 : 0.0);
-  std::ostringstream why;
-  why << (res.converged ? "converged" : "outer iteration limit") << " after " << res.iterations << " rounds";
-  if (!have_cov) why << "; covariance not computed";
-  if (res.degenerate) {
-    why << "; degenerate: not observable from these passes (held at initial):";
-    for (const std::string& n : res.unobservable) why << ' ' << n;
+};
+
+}  // namespace
+
+BoresightCalibrationResult calibrate_boresight(const std::vector<CalibrationPass>& passes,
+                                               const ScannerCalibration& initial,
+                                               const BoresightCalibrationOptions& options) {
+  options.validate();
+  initial.validate();
+  CalibrationRun run{options, std::chrono::steady_clock::now(), {}, {}, {}, {}, {}};
+  run.res.theta = to_vector(initial);
+  run.res.calibration = initial;
+  if (passes.size() < 2) {
+    run.res.degenerate = true;
+    for (int k = 0; k < 6; ++k)
+      if (options.estimate[k]) run.res.unobservable.push_back(calibration_parameter_names()[k]);
+    return run.finish("degenerate: " + std::to_string(passes.size()) +
+                      " pass(es); relative calibration needs >= 2 overlapping passes");
   }
-  return finish(why.str());
+  if (const std::optional<std::string> stop = run.collect_passes(passes, initial)) return run.finish(*stop);
+  if (const std::optional<std::string> stop = run.iterate()) return run.finish(*stop);
+  const Normal ne = run.final_statistics();
+  const bool have_cov = run.covariance(ne.sigma0);
+  run.sigmas_and_correlations();
+  return run.finish(run.termination(have_cov));
 }
 
 }  // namespace georeg::pipeline

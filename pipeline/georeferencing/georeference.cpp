@@ -51,6 +51,139 @@ double swept_angle(double az, const FrameTiming& timing) {
   return phi > kTwoPi - 1e-6 ? 0.0 : phi;
 }
 
+/// What pass 1 leaves in a frame: the first `count` entries of time / source_index, and their span.
+struct SelectedPoints {
+  std::size_t count = 0;
+  double t_min = std::numeric_limits<double>::infinity(), t_max = -std::numeric_limits<double>::infinity();
+};
+
+/// Pass 1: filters in the scanner frame and each point's time, on the trajectory's span
+/// [t_first, t_last]. Squared ranges and sines avoid a sqrt / asin per point; atan2 runs only for
+/// a sector filter or azimuth timing. Counts the dropped points in `st`.
+SelectedPoints select_points(const io::PointCloud& scan, const FrameTiming* timing, const GeoreferenceOptions& o,
+                             double t_first, double t_last, GeoreferencedFrame& out, FrameStats& st) {
+  const bool has_time = scan.has_time();
+  const std::size_t n = scan.size();
+  const double min_r2 = o.min_range_m * o.min_range_m, max_r2 = o.max_range_m * o.max_range_m;
+  const bool elevation_filter = o.min_elevation_rad > -kPi / 2 || o.max_elevation_rad < kPi / 2;
+  const double sin_lo = std::sin(o.min_elevation_rad), sin_hi = std::sin(o.max_elevation_rad);
+  const bool sector_filter = o.sector_span_rad < kTwoPi;
+  const double sweep_s = timing ? timing->end_s - timing->start_s : 0.0;
+  SelectedPoints sel;
+  std::size_t& m = sel.count;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d& p = scan.points[i];
+    if (!p.allFinite()) {
+      ++st.dropped_invalid;
+      continue;
+    }
+    const double r2 = p.squaredNorm();
+    if (r2 < min_r2 || r2 > max_r2) {
+      ++st.dropped_range;
+      continue;
+    }
+    if (elevation_filter) {
+      const double r = std::sqrt(r2);
+      if (p.z() < sin_lo * r || p.z() > sin_hi * r) {
+        ++st.dropped_angle;
+        continue;
+      }
+    }
+    const bool need_azimuth = sector_filter || !has_time;
+    const double az = need_azimuth ? std::atan2(p.y(), p.x()) : 0.0;
+    if (sector_filter && wrap_two_pi(az - o.sector_start_rad) >= o.sector_span_rad) {
+      ++st.dropped_angle;
+      continue;
+    }
+    const double t = has_time ? scan.time[i] : timing->start_s + sweep_s * (swept_angle(az, *timing) / kTwoPi);
+    if (!std::isfinite(t)) {
+      ++st.dropped_invalid;
+      continue;
+    }
+    if (t < t_first || t > t_last) {
+      ++st.dropped_no_pose;
+      continue;
+    }
+    out.time[m] = t;
+    out.source_index[m] = static_cast<std::uint32_t>(i);
+    ++m;
+    sel.t_min = std::min(sel.t_min, t);
+    sel.t_max = std::max(sel.t_max, t);
+  }
+  return sel;
+}
+
+/// p_world = [A | b] p with the row-major 3x4 transform M.
+Eigen::Vector3d transform_point(const double M[12], const Eigen::Vector3d& p) {
+  return {M[0] * p.x() + M[1] * p.y() + M[2] * p.z() + M[3], M[4] * p.x() + M[5] * p.y() + M[6] * p.z() + M[7],
+          M[8] * p.x() + M[9] * p.y() + M[10] * p.z() + M[11]};
+}
+
+/// Pass 2 without deskew: the first `m` selected points, all with the pose of the cache (built at
+/// t_ref) at t_ref.
+void transform_at_one_pose(const io::PointCloud& scan, std::size_t m, double t_ref, GeoreferencedFrame& out) {
+  const double* M = out.pose_cache.front().M;
+  const double dt_ref = t_ref - out.pose_cache.front().t;
+  double A[12];
+  for (int c = 0; c < 12; ++c) A[c] = M[c] + dt_ref * out.pose_cache.front().dMdt[c];
+  for (std::size_t k = 0; k < m; ++k) out.world[k] = transform_point(A, scan.points[out.source_index[k]]);
+}
+
+/// The pose-cache segment [c, c + 1] holding t, starting from the previous point's segment `c`.
+std::size_t cache_segment(const std::vector<detail::PoseNode>& cache, std::size_t c, double t) {
+  const detail::PoseNode* nodes = cache.data();
+  const std::size_t last_segment = cache.size() - 2;  // the cache has >= 2 nodes
+  if (t < nodes[c].t || t > nodes[c + 1].t) {
+    if (c < last_segment && t >= nodes[c + 1].t && t <= nodes[c + 2].t) {
+      ++c;  // the next node: the usual step for time-sorted points
+    } else {
+      const auto it = std::upper_bound(cache.begin(), cache.end(), t,
+                                       [](double v, const detail::PoseNode& nd) { return v < nd.t; });
+      c = std::min<std::size_t>(it == cache.begin() ? 0 : (it - cache.begin()) - 1, last_segment);
+    }
+  }
+  return c;
+}
+
+/// Pass 2 with deskew: each of the first `m` selected points with the cache's pose at its own time.
+/// Kept points are compacted in place (w <= k) when a gap drops some; returns how many are kept.
+std::size_t transform_deskewed(const io::PointCloud& scan, std::size_t m, GeoreferencedFrame& out, FrameStats& st) {
+  const detail::PoseNode* nodes = out.pose_cache.data();
+  std::size_t w = 0;
+  std::size_t c = 0;
+  for (std::size_t k = 0; k < m; ++k) {
+    const double t = out.time[k];
+    c = cache_segment(out.pose_cache, c, t);
+    const detail::PoseNode& nd = nodes[c];
+    if (!nd.valid && t > nd.t && t < nodes[c + 1].t) {
+      ++st.dropped_no_pose;
+      continue;
+    }
+    const double dt = t - nd.t;
+    double A[12];
+    for (int e = 0; e < 12; ++e) A[e] = nd.M[e] + dt * nd.dMdt[e];
+    const std::uint32_t src = out.source_index[k];
+    out.world[w] = transform_point(A, scan.points[src]);
+    out.time[w] = t;
+    out.source_index[w] = src;
+    ++w;
+  }
+  return w;
+}
+
+/// Trims the frame to its `w` kept points and stores its stats.
+void finish_frame(std::size_t w, FrameStats st, GeoreferencedFrame& out) {
+  out.world.resize(w);
+  out.time.resize(w);
+  out.source_index.resize(w);
+  st.points_out = w;
+  for (std::size_t k = 0; k < w; ++k) {
+    st.t_min_s = std::min(st.t_min_s, out.time[k]);
+    st.t_max_s = std::max(st.t_max_s, out.time[k]);
+  }
+  out.stats = st;
+}
+
 }  // namespace
 
 void FrameTiming::validate() const {
@@ -202,118 +335,27 @@ void Georeferencer::georeference(const io::PointCloud& scan, const FrameTiming* 
   out.time.resize(n);
   out.source_index.resize(n);
 
-  // Pass 1: filters in the scanner frame and each point's time. Squared ranges and sines avoid a
-  // sqrt / asin per point; atan2 runs only for a sector filter or azimuth timing.
-  const GeoreferenceOptions& o = options_;
-  const double min_r2 = o.min_range_m * o.min_range_m, max_r2 = o.max_range_m * o.max_range_m;
-  const bool elevation_filter = o.min_elevation_rad > -kPi / 2 || o.max_elevation_rad < kPi / 2;
-  const double sin_lo = std::sin(o.min_elevation_rad), sin_hi = std::sin(o.max_elevation_rad);
-  const bool sector_filter = o.sector_span_rad < kTwoPi;
+  // Pass 1: the points kept by the scanner-frame filters, with their times.
   const double t_first = traj_.t_s.front(), t_last = traj_.t_s.back();
-  const double sweep_s = timing ? timing->end_s - timing->start_s : 0.0;
-  std::size_t m = 0;
-  double t_min = std::numeric_limits<double>::infinity(), t_max = -t_min;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3d& p = scan.points[i];
-    if (!p.allFinite()) {
-      ++st.dropped_invalid;
-      continue;
-    }
-    const double r2 = p.squaredNorm();
-    if (r2 < min_r2 || r2 > max_r2) {
-      ++st.dropped_range;
-      continue;
-    }
-    if (elevation_filter) {
-      const double r = std::sqrt(r2);
-      if (p.z() < sin_lo * r || p.z() > sin_hi * r) {
-        ++st.dropped_angle;
-        continue;
-      }
-    }
-    const bool need_azimuth = sector_filter || !has_time;
-    const double az = need_azimuth ? std::atan2(p.y(), p.x()) : 0.0;
-    if (sector_filter && wrap_two_pi(az - o.sector_start_rad) >= o.sector_span_rad) {
-      ++st.dropped_angle;
-      continue;
-    }
-    const double t = has_time ? scan.time[i] : timing->start_s + sweep_s * (swept_angle(az, *timing) / kTwoPi);
-    if (!std::isfinite(t)) {
-      ++st.dropped_invalid;
-      continue;
-    }
-    if (t < t_first || t > t_last) {
-      ++st.dropped_no_pose;
-      continue;
-    }
-    out.time[m] = t;
-    out.source_index[m] = static_cast<std::uint32_t>(i);
-    ++m;
-    t_min = std::min(t_min, t);
-    t_max = std::max(t_max, t);
-  }
+  const SelectedPoints sel = select_points(scan, timing, options_, t_first, t_last, out, st);
+  const std::size_t m = sel.count;
 
-  // Pass 2: the transform. Kept points are compacted in place (w <= k) when a gap drops some.
+  // Pass 2: the transform, with the pose cache over the frame's span (or at its one pose time).
   std::size_t w = 0;
-  if (m > 0 && !o.deskew) {
-    const double t_ref = timing ? timing->start_s : t_min;
+  if (m > 0 && !options_.deskew) {
+    const double t_ref = timing ? timing->start_s : sel.t_min;
     if (t_ref >= t_first && t_ref <= t_last) {
       build_pose_cache(t_ref, t_ref, out.pose_cache);
-      const double* M = out.pose_cache.front().M;
-      const double dt_ref = t_ref - out.pose_cache.front().t;
-      double A[12];
-      for (int c = 0; c < 12; ++c) A[c] = M[c] + dt_ref * out.pose_cache.front().dMdt[c];
-      for (std::size_t k = 0; k < m; ++k) {
-        const Eigen::Vector3d& p = scan.points[out.source_index[k]];
-        out.world[k] = {A[0] * p.x() + A[1] * p.y() + A[2] * p.z() + A[3], A[4] * p.x() + A[5] * p.y() + A[6] * p.z() + A[7],
-                        A[8] * p.x() + A[9] * p.y() + A[10] * p.z() + A[11]};
-      }
+      transform_at_one_pose(scan, m, t_ref, out);
       w = m;
     } else {
       st.dropped_no_pose += m;
     }
   } else if (m > 0) {
-    build_pose_cache(t_min, t_max, out.pose_cache);
-    const detail::PoseNode* nodes = out.pose_cache.data();
-    const std::size_t last_segment = out.pose_cache.size() - 2;  // the cache has >= 2 nodes
-    std::size_t c = 0;
-    for (std::size_t k = 0; k < m; ++k) {
-      const double t = out.time[k];
-      if (t < nodes[c].t || t > nodes[c + 1].t) {
-        if (c < last_segment && t >= nodes[c + 1].t && t <= nodes[c + 2].t) {
-          ++c;  // the next node: the usual step for time-sorted points
-        } else {
-          const auto it = std::upper_bound(out.pose_cache.begin(), out.pose_cache.end(), t,
-                                           [](double v, const detail::PoseNode& nd) { return v < nd.t; });
-          c = std::min<std::size_t>(it == out.pose_cache.begin() ? 0 : (it - out.pose_cache.begin()) - 1, last_segment);
-        }
-      }
-      const detail::PoseNode& nd = nodes[c];
-      if (!nd.valid && t > nd.t && t < nodes[c + 1].t) {
-        ++st.dropped_no_pose;
-        continue;
-      }
-      const double dt = t - nd.t;
-      double A[12];
-      for (int e = 0; e < 12; ++e) A[e] = nd.M[e] + dt * nd.dMdt[e];
-      const std::uint32_t src = out.source_index[k];
-      const Eigen::Vector3d& p = scan.points[src];
-      out.world[w] = {A[0] * p.x() + A[1] * p.y() + A[2] * p.z() + A[3], A[4] * p.x() + A[5] * p.y() + A[6] * p.z() + A[7],
-                      A[8] * p.x() + A[9] * p.y() + A[10] * p.z() + A[11]};
-      out.time[w] = t;
-      out.source_index[w] = src;
-      ++w;
-    }
+    build_pose_cache(sel.t_min, sel.t_max, out.pose_cache);
+    w = transform_deskewed(scan, m, out, st);
   }
-  out.world.resize(w);
-  out.time.resize(w);
-  out.source_index.resize(w);
-  st.points_out = w;
-  for (std::size_t k = 0; k < w; ++k) {
-    st.t_min_s = std::min(st.t_min_s, out.time[k]);
-    st.t_max_s = std::max(st.t_max_s, out.time[k]);
-  }
-  out.stats = st;
+  finish_frame(w, st, out);
 }
 
 io::PointCloud Georeferencer::georeference(const io::PointCloud& scan, const std::optional<FrameTiming>& timing) const {
@@ -476,6 +518,126 @@ void trajectory_sigmas(const tj::PoseTrajectory& traj, GeoreferenceSummary& s) {
   s.has_sigmas = !first;
 }
 
+/// The LAS 1.4 header of a run: the CRS as WKT, the resolution as scale, the offset near the
+/// trajectory. The point format waits for the first frame (colour or not).
+io::LasHeader las_header(const std::string& wkt, const LasOutputOptions& options, const tj::PoseTrajectory& traj) {
+  io::LasHeader header;
+  header.version_minor = 4;
+  header.system_identifier = "georeg";
+  header.generating_software = "georeg georef";
+  header.global_encoding |= io::kLasWkt;
+  header.vlrs.push_back(io::make_las_wkt_vlr(wkt));
+  header.scale = {options.resolution_m, options.resolution_m, options.resolution_m};
+  header.offset = las_offset(traj);
+  return header;
+}
+
+/// Loads, georeferences and encodes frames [begin, end) into slots[i - begin] on `threads` threads,
+/// the calling one included. A frame's error stays in its slot, rethrown when it is written.
+void process_frames(const Georeferencer& g, const FrameSource& source, const io::LasHeader& header,
+                    const std::string& las_path, int threads, std::size_t begin, std::size_t end,
+                    std::vector<Slot>& slots) {
+  std::atomic<std::size_t> next{begin};
+  auto work = [&]() {
+    for (std::size_t i; (i = next.fetch_add(1)) < end;) {
+      Slot& s = slots[i - begin];
+      s.error = nullptr;
+      try {
+        s.frame.timing.reset();
+        source.load(i, s.frame);
+        const auto t0 = std::chrono::steady_clock::now();
+        g.georeference(s.frame.cloud, s.frame.timing ? &*s.frame.timing : nullptr, s.geo);
+        s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        encode_frame(s, i, header, las_path);
+      } catch (...) {
+        s.error = std::current_exception();
+      }
+    }
+  };
+  const std::size_t helpers = std::min<std::size_t>(static_cast<std::size_t>(threads), end - begin) - 1;
+  std::vector<std::thread> pool;
+  pool.reserve(helpers);
+  for (std::size_t h = 0; h < helpers; ++h) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+}
+
+/// A worker's error as an io::InputError: as thrown if it is one (it names its file), else naming the frame.
+void rethrow_frame_error(const Slot& s, const FrameSource& source, std::size_t i) {
+  try {
+    std::rethrow_exception(s.error);
+  } catch (const io::InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw io::InputError(frame_name(source, i), "", e.what());
+  }
+}
+
+/// The calling thread's side of the stream: frames in frame order into one LAS file, opened on the
+/// first frame, through the voxel filter, with the summary's counts, bounds and time span.
+class OrderedLasOutput {
+ public:
+  OrderedLasOutput(const std::string& las_path, io::LasHeader& header, double voxel_m, GeoreferenceSummary& summary)
+      : las_path_(las_path),
+        header_(header),
+        summary_(summary),
+        voxels_(voxel_m > 0.0 ? 1 << 16 : 1),
+        inv_voxel_(voxel_m > 0.0 ? 1.0 / voxel_m : 0.0),
+        offset_(header.offset[0], header.offset[1], header.offset[2]) {}
+
+  void write(Slot& s) {
+    if (!writer_) {
+      header_.point_format = s.rgb ? 7 : 6;  // 1.4 formats with GPS time; 7 adds colour
+      header_.point_record_length = io::las_point_record_min_length(header_.point_format);
+      writer_.emplace(las_path_, header_);
+    }
+    const std::size_t kept = inv_voxel_ > 0.0 ? voxel_filter(s) : s.las.records.size();
+    for (std::size_t k = 0; k < kept; ++k) {
+      summary_.bounds.extend(s.geo.world[k]);
+      t_min_ = std::min(t_min_, s.geo.time[k]);
+      t_max_ = std::max(t_max_, s.geo.time[k]);
+    }
+    writer_->write(s.las);
+    summary_.points += s.geo.stats;
+    summary_.points_written += kept;
+    summary_.transform_s += s.seconds;
+    ++summary_.frames;
+  }
+
+  /// Completes the file; the written time span goes to the summary.
+  void close() {
+    writer_->close();
+    if (summary_.points_written > 0) summary_.t_min_s = t_min_, summary_.t_max_s = t_max_;
+  }
+
+ private:
+  /// Keeps the first point (in frame order) of each voxel, compacting the frame; returns the count kept.
+  std::size_t voxel_filter(Slot& s) {
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < s.las.records.size(); ++k) {
+      bool inserted = false;
+      voxels_.insert(registration::voxel_key(s.geo.world[k] - offset_, inv_voxel_), inserted);
+      if (!inserted) continue;
+      s.las.records[kept] = s.las.records[k];
+      s.geo.world[kept] = s.geo.world[k];
+      s.geo.time[kept] = s.geo.time[k];
+      ++kept;
+    }
+    summary_.dropped_voxel += s.las.records.size() - kept;
+    s.las.records.resize(kept);
+    return kept;
+  }
+
+  const std::string& las_path_;
+  io::LasHeader& header_;
+  GeoreferenceSummary& summary_;
+  std::optional<io::LasWriter> writer_;
+  registration::VoxelHash voxels_;
+  double inv_voxel_;
+  Eigen::Vector3d offset_;
+  double t_min_ = std::numeric_limits<double>::infinity(), t_max_ = -std::numeric_limits<double>::infinity();
+};
+
 }  // namespace
 
 GeoreferenceSummary georeference_to_las(const Georeferencer& g, const FrameSource& source, const std::string& las_path,
@@ -486,96 +648,23 @@ GeoreferenceSummary georeference_to_las(const Georeferencer& g, const FrameSourc
 
   GeoreferenceSummary summary;
   summary.wkt = options.wkt.empty() ? world_frame_wkt(g.trajectory().world) : options.wkt;
-  io::LasHeader header;
-  header.version_minor = 4;
-  header.system_identifier = "georeg";
-  header.generating_software = "georeg georef";
-  header.global_encoding |= io::kLasWkt;
-  header.vlrs.push_back(io::make_las_wkt_vlr(summary.wkt));
-  header.scale = {options.resolution_m, options.resolution_m, options.resolution_m};
-  header.offset = las_offset(g.trajectory());
-
+  io::LasHeader header = las_header(summary.wkt, options, g.trajectory());
   const std::size_t window = options.frames_in_flight ? options.frames_in_flight : 2 * static_cast<std::size_t>(options.threads);
   std::vector<Slot> slots(std::min(window, source.count));
-  std::optional<io::LasWriter> writer;
-  registration::VoxelHash voxels(options.voxel_m > 0.0 ? 1 << 16 : 1);
-  const double inv_voxel = options.voxel_m > 0.0 ? 1.0 / options.voxel_m : 0.0;
-  const Eigen::Vector3d offset(header.offset[0], header.offset[1], header.offset[2]);
-  double t_min = std::numeric_limits<double>::infinity(), t_max = -t_min;
+  OrderedLasOutput output(las_path, header, options.voxel_m, summary);
 
   for (std::size_t begin = 0; begin < source.count; begin += slots.size()) {
     const std::size_t end = std::min(source.count, begin + slots.size());
-    std::atomic<std::size_t> next{begin};
-    auto work = [&]() {
-      for (std::size_t i; (i = next.fetch_add(1)) < end;) {
-        Slot& s = slots[i - begin];
-        s.error = nullptr;
-        try {
-          s.frame.timing.reset();
-          source.load(i, s.frame);
-          const auto t0 = std::chrono::steady_clock::now();
-          g.georeference(s.frame.cloud, s.frame.timing ? &*s.frame.timing : nullptr, s.geo);
-          s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          encode_frame(s, i, header, las_path);
-        } catch (...) {
-          s.error = std::current_exception();
-        }
-      }
-    };
-    const std::size_t helpers = std::min<std::size_t>(static_cast<std::size_t>(options.threads), end - begin) - 1;
-    std::vector<std::thread> pool;
-    pool.reserve(helpers);
-    for (std::size_t h = 0; h < helpers; ++h) pool.emplace_back(work);
-    work();
-    for (std::thread& t : pool) t.join();
-
+    process_frames(g, source, header, las_path, options.threads, begin, end, slots);
     // Written in frame order by this thread only: the output does not depend on the thread count.
     for (std::size_t i = begin; i < end; ++i) {
       Slot& s = slots[i - begin];
-      if (s.error) {
-        try {
-          std::rethrow_exception(s.error);
-        } catch (const io::InputError&) {
-          throw;
-        } catch (const std::exception& e) {
-          throw io::InputError(frame_name(source, i), "", e.what());
-        }
-      }
-      if (!writer) {
-        header.point_format = s.rgb ? 7 : 6;  // 1.4 formats with GPS time; 7 adds colour
-        header.point_record_length = io::las_point_record_min_length(header.point_format);
-        writer.emplace(las_path, header);
-      }
-      std::size_t kept = s.las.records.size();
-      if (inv_voxel > 0.0) {
-        kept = 0;
-        for (std::size_t k = 0; k < s.las.records.size(); ++k) {
-          bool inserted = false;
-          voxels.insert(registration::voxel_key(s.geo.world[k] - offset, inv_voxel), inserted);
-          if (!inserted) continue;
-          s.las.records[kept] = s.las.records[k];
-          s.geo.world[kept] = s.geo.world[k];
-          s.geo.time[kept] = s.geo.time[k];
-          ++kept;
-        }
-        summary.dropped_voxel += s.las.records.size() - kept;
-        s.las.records.resize(kept);
-      }
-      for (std::size_t k = 0; k < kept; ++k) {
-        summary.bounds.extend(s.geo.world[k]);
-        t_min = std::min(t_min, s.geo.time[k]);
-        t_max = std::max(t_max, s.geo.time[k]);
-      }
-      writer->write(s.las);
-      summary.points += s.geo.stats;
-      summary.points_written += kept;
-      summary.transform_s += s.seconds;
-      ++summary.frames;
+      if (s.error) rethrow_frame_error(s, source, i);
+      output.write(s);
       if (progress) progress(summary.frames, source.count, summary.points_written);
     }
   }
-  writer->close();
-  if (summary.points_written > 0) summary.t_min_s = t_min, summary.t_max_s = t_max;
+  output.close();
   summary.points_per_s_per_thread =
       summary.transform_s > 0.0 ? static_cast<double>(summary.points.points_in) / summary.transform_s : 0.0;
   trajectory_sigmas(g.trajectory(), summary);

@@ -74,16 +74,9 @@ tj::TimeScale parse_time_scale(const std::string& s, const io::YamlReader& r, co
   }
 }
 
-}  // namespace
-
-TrajectoryConfig load_trajectory_config(const std::string& yaml_path, const std::vector<std::string>& overrides) {
-  const io::YamlReader r(yaml_path);
-  YAML::Node root = r.load("a trajectory configuration (YAML)");
-  if (!root.IsMap()) throw io::InputError(yaml_path, "", "expected a mapping at the top level");
-  for (const std::string& o : overrides) apply_override(root, o, yaml_path);
-
+/// Every key is checked before any stream is read: a typo fails fast, naming the key.
+void check_keys(const io::YamlReader& r, YAML::Node& root) {
   r.keys(root, "", {"model", "data_root", "time_scale", "imu", "odometer", "gnss", "tests"});
-  // Every key is checked before any stream is read: a typo fails fast, naming the key.
   const YAML::Node imu = root["imu"];
   if (!imu) r.fail(root, "imu", "missing (required stream)");
   r.keys(imu, "imu", {"file", "columns", "axes", "gyro_noise_rad_per_sqrt_s", "accel_noise_mps2_per_sqrt_hz",
@@ -103,25 +96,29 @@ TrajectoryConfig load_trajectory_config(const std::string& yaml_path, const std:
     if (const YAML::Node v = t["variance_components"])
       r.keys(v, "tests.variance_components", {"window_s", "adapt", "min_redundancy", "alpha", "max_factor"});
   }
-  TrajectoryConfig c;
-  c.path = yaml_path;
-  c.model = r.text(root, "", "model", false, "ins");
-  if (c.model != "ins" && c.model != "planar-straight" && c.model != "planar-circle" && c.model != "planar-kinematic")
-    r.fail(root["model"], "model",
-           "unknown model '" + c.model + "' (expected ins, planar-straight, planar-circle or planar-kinematic)");
-  c.time_scale = parse_time_scale(r.text(root, "", "time_scale", false, "relative"), r, root);
-  const fs::path yaml_dir = fs::absolute(yaml_path).parent_path();
-  const fs::path data_root = root["data_root"] ? fs::path(expand_env(r.text(root, "", "data_root", true), yaml_path)) : yaml_dir;
-  auto data_file = [&](const YAML::Node& n, const std::string& where) {
+}
+
+/// The reader with the two path roots: data files are relative to data_root (the YAML's folder
+/// unless set), column maps to the YAML's folder.
+struct StreamFiles {
+  const io::YamlReader& r;
+  const std::string& yaml_path;
+  fs::path yaml_dir;
+  fs::path data_root;
+
+  std::string data_file(const YAML::Node& n, const std::string& where) const {
     const fs::path p = expand_env(r.text(n, where, "file", true), yaml_path);
     return (p.is_absolute() ? p : data_root / p).string();
-  };
-  auto map_file = [&](const YAML::Node& n, const std::string& where) {
+  }
+  std::string map_file(const YAML::Node& n, const std::string& where) const {
     const fs::path p = expand_env(r.text(n, where, "columns", true), yaml_path);
     return (p.is_absolute() ? p : yaml_dir / p).string();
-  };
-  tj::InsOptions& o = c.options;
+  }
+};
 
+void read_imu(const StreamFiles& f, const YAML::Node& imu, TrajectoryConfig& c) {
+  const io::YamlReader& r = f.r;
+  tj::InsOptions& o = c.options;
   const ImuAxes axes = [&] {
     try {
       return parse_imu_axes(r.text(imu, "imu", "axes", true));
@@ -129,7 +126,7 @@ TrajectoryConfig load_trajectory_config(const std::string& yaml_path, const std:
       r.fail(imu["axes"], "imu.axes", e.what());
     }
   }();
-  c.inputs.imu = read_imu_stream(data_file(imu, "imu"), map_file(imu, "imu"), axes);
+  c.inputs.imu = read_imu_stream(f.data_file(imu, "imu"), f.map_file(imu, "imu"), axes);
   o.gyro_noise_rad_per_sqrt_s = r.number(imu, "imu", "gyro_noise_rad_per_sqrt_s", o.gyro_noise_rad_per_sqrt_s);
   o.accel_noise_mps2_per_sqrt_hz = r.number(imu, "imu", "accel_noise_mps2_per_sqrt_hz", o.accel_noise_mps2_per_sqrt_hz);
   o.gyro_bias_walk = r.number(imu, "imu", "gyro_bias_walk_rad_per_s_sqrt_s", o.gyro_bias_walk);
@@ -138,11 +135,16 @@ TrajectoryConfig load_trajectory_config(const std::string& yaml_path, const std:
   o.initial_accel_bias_sigma = r.number(imu, "imu", "accel_bias_sigma_mps2", o.initial_accel_bias_sigma);
   c.imu_samples = c.inputs.imu.size();
   if (c.inputs.imu.empty()) r.fail(imu, "imu.file", "no IMU samples");
-  const double t_first = c.inputs.imu.front().t_s;
+}
 
+/// The odometer stream (optional: without it the odometer, NHC and ZUPT updates are off). Returns
+/// the speed series as read, for the GNSS latency calibration.
+tj::ScalarSeries read_odometer(const StreamFiles& f, YAML::Node& root, TrajectoryConfig& c) {
+  const io::YamlReader& r = f.r;
+  tj::InsOptions& o = c.options;
   tj::ScalarSeries odometer;
   if (const YAML::Node odo = root["odometer"]) {
-    odometer = read_scalar_stream(data_file(odo, "odometer"), map_file(odo, "odometer"),
+    odometer = read_scalar_stream(f.data_file(odo, "odometer"), f.map_file(odo, "odometer"),
                                   r.text(odo, "odometer", "stream", false, "odo_speed"));
     for (std::size_t i = 0; i < odometer.size(); ++i) c.inputs.odometer.push_back({odometer.t_s[i], odometer.values[i](0)});
     o.odometer_sigma_mps = r.number(odo, "odometer", "sigma_mps", o.odometer_sigma_mps);
@@ -158,20 +160,14 @@ TrajectoryConfig load_trajectory_config(const std::string& yaml_path, const std:
     o.initial_odometer_scale_sigma = o.initial_mount_sigma_rad = 0.0;
   }
   c.odometer_samples = c.inputs.odometer.size();
+  return odometer;
+}
 
-  const std::string latency = r.text(gnss, "gnss", "latency_s", false, "0");
-  const GnssStream fixes = read_gnss_stream(data_file(gnss, "gnss"), map_file(gnss, "gnss"), latency == "auto");
-  if (fixes.t_s.empty()) r.fail(gnss, "gnss.file", "no fixes");
-  const Eigen::Vector3d sigma = r.vector3(gnss, "gnss", "sigma_m", true);
-  if (!(sigma.minCoeff() > 0.0)) r.fail(gnss["sigma_m"], "gnss.sigma_m", "sigmas must be > 0");
-  o.gnss_lever_arm_m = r.vector3(gnss, "gnss", "lever_arm_m", true);
-  o.initial_lever_arm_sigma_m = r.number(gnss, "gnss", "lever_arm_sigma_m", 0.0);
-  c.origin = tj::Geodetic::from_degrees(fixes.lat_deg[0], fixes.lon_deg[0], fixes.h_m[0]);
-  const tj::TangentFrame frame(c.origin);
-  for (std::size_t i = 0; i < fixes.t_s.size(); ++i)
-    c.inputs.gnss.push_back(
-        {fixes.t_s[i], frame.from_geodetic(tj::Geodetic::from_degrees(fixes.lat_deg[i], fixes.lon_deg[i], fixes.h_m[i])), sigma});
-  c.gnss_fixes = fixes.t_s.size();
+/// GNSS latency: "auto" estimates it from the sensors (GNSS positions against odometer speed and
+/// the gyro), otherwise the configured value and sigma.
+void gnss_latency(const io::YamlReader& r, const YAML::Node& gnss, const std::string& latency, const GnssStream& fixes,
+                  const tj::ScalarSeries& odometer, TrajectoryConfig& c) {
+  tj::InsOptions& o = c.options;
   if (latency == "auto") {
     if (odometer.empty()) r.fail(gnss["latency_s"], "gnss.latency_s", "auto needs an odometer stream (GNSS positions against odometer speed)");
     // calibrate_sensors takes a clockwise (course-like) rate: minus the body-up gyro.
@@ -188,12 +184,37 @@ TrajectoryConfig load_trajectory_config(const std::string& yaml_path, const std:
     o.initial_gnss_latency_sigma_s = r.number(gnss, "gnss", "latency_sigma_s", 0.0);
     c.latency_source = "config";
   }
+}
+
+/// The GNSS fixes, in the tangent frame at the first fix (which becomes c.origin), with their
+/// lever arm, latency and outage window (relative to the first IMU sample at t_first).
+void read_gnss(const StreamFiles& f, const YAML::Node& gnss, const tj::ScalarSeries& odometer, double t_first,
+               TrajectoryConfig& c) {
+  const io::YamlReader& r = f.r;
+  tj::InsOptions& o = c.options;
+  const std::string latency = r.text(gnss, "gnss", "latency_s", false, "0");
+  const GnssStream fixes = read_gnss_stream(f.data_file(gnss, "gnss"), f.map_file(gnss, "gnss"), latency == "auto");
+  if (fixes.t_s.empty()) r.fail(gnss, "gnss.file", "no fixes");
+  const Eigen::Vector3d sigma = r.vector3(gnss, "gnss", "sigma_m", true);
+  if (!(sigma.minCoeff() > 0.0)) r.fail(gnss["sigma_m"], "gnss.sigma_m", "sigmas must be > 0");
+  o.gnss_lever_arm_m = r.vector3(gnss, "gnss", "lever_arm_m", true);
+  o.initial_lever_arm_sigma_m = r.number(gnss, "gnss", "lever_arm_sigma_m", 0.0);
+  c.origin = tj::Geodetic::from_degrees(fixes.lat_deg[0], fixes.lon_deg[0], fixes.h_m[0]);
+  const tj::TangentFrame frame(c.origin);
+  for (std::size_t i = 0; i < fixes.t_s.size(); ++i)
+    c.inputs.gnss.push_back(
+        {fixes.t_s[i], frame.from_geodetic(tj::Geodetic::from_degrees(fixes.lat_deg[i], fixes.lon_deg[i], fixes.h_m[i])), sigma});
+  c.gnss_fixes = fixes.t_s.size();
+  gnss_latency(r, gnss, latency, fixes, odometer, c);
   if (const YAML::Node out = gnss["outage_s"]) {
     if (!out.IsSequence() || out.size() != 2) r.fail(out, "gnss.outage_s", "expected [start, end] in seconds after the first IMU sample");
     o.gnss_outage_start_s = t_first + r.as_number(out[0], "gnss.outage_s");
     o.gnss_outage_end_s = t_first + r.as_number(out[1], "gnss.outage_s");
   }
+}
 
+/// The statistical test levels and the variance component estimation (tests.variance_components).
+void read_tests(const io::YamlReader& r, YAML::Node& root, tj::InsOptions& o) {
   if (const YAML::Node t = root["tests"]) {
     o.tests.alpha_global = r.number(t, "tests", "alpha_global", o.tests.alpha_global);
     o.tests.alpha_local = r.number(t, "tests", "alpha_local", o.tests.alpha_local);
@@ -211,8 +232,37 @@ TrajectoryConfig load_trajectory_config(const std::string& yaml_path, const std:
       vc.max_factor = r.number(v, key, "max_factor", vc.max_factor);
     }
   }
+}
+
+}  // namespace
+
+TrajectoryConfig load_trajectory_config(const std::string& yaml_path, const std::vector<std::string>& overrides) {
+  const io::YamlReader r(yaml_path);
+  YAML::Node root = r.load("a trajectory configuration (YAML)");
+  if (!root.IsMap()) throw io::InputError(yaml_path, "", "expected a mapping at the top level");
+  for (const std::string& o : overrides) apply_override(root, o, yaml_path);
+  check_keys(r, root);
+  const YAML::Node imu = root["imu"];
+  const YAML::Node gnss = root["gnss"];
+
+  TrajectoryConfig c;
+  c.path = yaml_path;
+  c.model = r.text(root, "", "model", false, "ins");
+  if (c.model != "ins" && c.model != "planar-straight" && c.model != "planar-circle" && c.model != "planar-kinematic")
+    r.fail(root["model"], "model",
+           "unknown model '" + c.model + "' (expected ins, planar-straight, planar-circle or planar-kinematic)");
+  c.time_scale = parse_time_scale(r.text(root, "", "time_scale", false, "relative"), r, root);
+  const fs::path yaml_dir = fs::absolute(yaml_path).parent_path();
+  const fs::path data_root = root["data_root"] ? fs::path(expand_env(r.text(root, "", "data_root", true), yaml_path)) : yaml_dir;
+  const StreamFiles files{r, yaml_path, yaml_dir, data_root};
+
+  read_imu(files, imu, c);
+  const double t_first = c.inputs.imu.front().t_s;
+  const tj::ScalarSeries odometer = read_odometer(files, root, c);
+  read_gnss(files, gnss, odometer, t_first, c);
+  read_tests(r, root, c.options);
   try {
-    o.validate();
+    c.options.validate();
   } catch (const std::invalid_argument& e) {
     throw io::InputError(yaml_path, "", e.what());
   }

@@ -160,7 +160,7 @@ TEST_F(Cli, UnwritableOutputLeavesNothing) {
   expect_error(r, {"missing_dir/result.json"});
 }
 
-// --- register --coarse targets (issue 4 item 3 / 4) ----------------------------------------------
+// --- register --coarse targets ---------------------------------------------------------------
 
 namespace {
 

@@ -213,6 +213,6 @@ TEST_F(Cli, TrajectoryPlanarModelsFromTheSameConfigAreWithinOneMetre) {
     ASSERT_EQ(e.exit_code, 0) << e.err;
     std::ifstream in(path("m.json"));
     const nlohmann::json j = nlohmann::json::parse(in);
-    EXPECT_LE(j["ate_h_rms_m"].get<double>(), 1.0) << model;  // issue 6: planar models <= 1 m
+    EXPECT_LE(j["ate_h_rms_m"].get<double>(), 1.0) << model;  // planar models within 1 m
   }
 }
