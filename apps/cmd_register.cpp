@@ -20,8 +20,7 @@ struct RegisterArgs {
   std::string coarse = "none";
   std::string coarse_solver = "clique";
   std::string target_matching = "id";
-  double coarse_voxel = 0.5;
-  double coarse_noise = 0.0;  // 0: one coarse voxel
+  std::vector<double> source_viewpoint, target_viewpoint;  // x,y,z [m]
   std::uint64_t seed = 1;
   bool quiet = false;
 };
@@ -59,14 +58,16 @@ void build_job(RegisterArgs& a) {
   }
   if (job.coarse == pipeline::CoarseStage::Features) {
     if (!job.init.empty()) throw std::invalid_argument("--init and --coarse fpfh exclude each other");
-    job.features = registration::CoarseOptions::for_voxel(a.coarse_voxel);
     job.features.solver.solver = parse_flag("--coarse-solver", a.coarse_solver, registration::parse_coarse_solver);
-    if (a.coarse_noise > 0.0) job.features.solver.noise_bound = a.coarse_noise;
     job.features.solver.seed = a.seed;
     job.features.threads = o.threads;
   }
+  if (job.scale.coarse_noise && *job.scale.coarse_noise == 0.0) job.scale.coarse_noise.reset();  // 0: the default
+  if (!a.source_viewpoint.empty()) job.source_viewpoint = Eigen::Vector3d(a.source_viewpoint.data());
+  if (!a.target_viewpoint.empty()) job.target_viewpoint = Eigen::Vector3d(a.target_viewpoint.data());
 }
 
+/// Exit 0 for a valid registration, 3 for none (result.json says why); --quiet never hides the 3.
 int run_register(RegisterArgs& a) {
   build_job(a);
   const pipeline::RegisterPairOutcome outcome = pipeline::register_pair(a.job);
@@ -75,6 +76,12 @@ int run_register(RegisterArgs& a) {
     return 3;
   }
   if (!a.quiet) std::cout << pipeline::summary_text(a.job, outcome);
+  if (!outcome.valid) {
+    std::string why;
+    for (const std::string& r : outcome.reasons) why += (why.empty() ? "" : "; ") + r;
+    std::cerr << "error: no valid registration (" << a.job.out << " holds the estimate): " << why << "\n";
+    return 3;
+  }
   return 0;
 }
 }  // namespace
@@ -83,18 +90,18 @@ void add_register_command(CLI::App& app, Command& run) {
   auto args = std::make_shared<RegisterArgs>();
   CLI::App* cmd = app.add_subcommand(
       "register",
-      "Pairwise registration of a source onto a target cloud (exit 3: the coarse stage failed, see result.json)");
+      "Pairwise registration of a source onto a target cloud (exit 3: no valid registration, result.json says why)");
   auto& o = args->job.fine;
   auto& job = args->job;
   cmd->add_option("--source", job.source, "Source cloud (moved onto the target): .pcd .ply .bin .3d .xyz .csv")->required();
   cmd->add_option("--target", job.target, "Target cloud (fixed)")->required();
   cmd->add_option("--out", job.out, "Result JSON (T_target_source, quality, information, timing)")->required();
   cmd->add_option("--method", args->method, "icp | plane | gicp | ndt")->capture_default_str();
-  cmd->add_option("--voxel", o.voxel_size, "Voxel-grid edge for downsampling [m], 0 = none")->capture_default_str();
-  cmd->add_option("--max-corr", o.max_correspondence_distance, "Final correspondence gate [m]")->capture_default_str();
+  cmd->add_option("--voxel", job.scale.voxel, "Voxel-grid edge for downsampling [m], 0 = none (default: the largest 1-2-2.5-5 edge that keeps 5000 source points)");
+  cmd->add_option("--max-corr", job.scale.max_correspondence, "Final correspondence gate [m] (default: 4 voxels)");
   cmd->add_option("--gate-factor", o.initial_gate_factor, "Coarse-to-fine: initial gate = factor x max-corr (1 = off)")->capture_default_str();
   cmd->add_option("--neighbors", o.num_neighbors, "k for covariances and normals")->capture_default_str();
-  cmd->add_option("--ndt-resolution", o.ndt_resolution, "NDT cell edge [m]")->capture_default_str();
+  cmd->add_option("--ndt-resolution", job.scale.ndt_resolution, "NDT cell edge [m] (default: 4 voxels)");
   cmd->add_option("--kernel", args->kernel, "Robust kernel: none | huber | cauchy | geman-mcclure")->capture_default_str();
   cmd->add_option("--kernel-scale", o.kernel.scale, "Kernel scale (residual units: m, or Mahalanobis for gicp)")->capture_default_str();
   cmd->add_option("--optimizer", args->optimizer, "gn (Gauss-Newton) | lm (Levenberg-Marquardt)")->capture_default_str();
@@ -103,7 +110,8 @@ void add_register_command(CLI::App& app, Command& run) {
   cmd->add_option("--search", args->search, "Correspondence search: kdtree | voxelmap")->capture_default_str();
   cmd->add_option("--init", job.init, "Initial T_target_source: 4x4 text matrix, row-major");
   cmd->add_option("--threads", o.threads, "Worker threads (results identical for any count)")->capture_default_str();
-  cmd->add_option("--aligned", job.aligned, "Write the source transformed by the result (format by extension)");
+  cmd->add_option("--aligned", job.aligned, "Write the source transformed by the result (format by extension; valid results only)");
+  cmd->add_flag("--force", job.force_aligned, "Write --aligned for an invalid result too");
   cmd->add_option("--coarse", args->coarse, "Coarse stage before the fine one, from any start: fpfh | targets | none")->capture_default_str();
   cmd->add_option("--source-targets", job.targets.source_csv, "--coarse targets: target centres in the source scan, CSV id,x,y,z[,sigma_x,sigma_y,sigma_z] [m]");
   cmd->add_option("--target-targets", job.targets.target_csv, "--coarse targets: target centres in the target scan (or control coordinates), same CSV");
@@ -111,8 +119,12 @@ void add_register_command(CLI::App& app, Command& run) {
   cmd->add_option("--target-sigma", job.targets.default_sigma_m, "Per-axis centre sigma [m] for CSV lines without sigmas")->capture_default_str();
   cmd->add_option("--target-alpha", job.targets.alignment.alpha_w, "Significance of the w-tests of data snooping (0 = off)")->capture_default_str();
   cmd->add_option("--coarse-solver", args->coarse_solver, "Coarse robust solver: clique (max clique + GNC-TLS) | ransac")->capture_default_str();
-  cmd->add_option("--coarse-voxel", args->coarse_voxel, "Coarse keypoint grid [m]; FPFH radii 2 and 5 voxels")->capture_default_str();
-  cmd->add_option("--coarse-noise", args->coarse_noise, "Coarse inlier bound [m], 0 = one coarse voxel")->capture_default_str();
+  cmd->add_option("--coarse-voxel", job.scale.coarse_voxel, "Coarse keypoint grid [m]; FPFH radii 2 and 5 of it (default: 2 voxels)");
+  cmd->add_option("--coarse-noise", job.scale.coarse_noise, "Coarse inlier bound [m] (default: 1 coarse voxel)");
+  cmd->add_option("--source-viewpoint", args->source_viewpoint, "x,y,z [m]: the source scanner's position in the source frame (else the file's, else the normals follow the cloud's shape)")
+      ->expected(3)->delimiter(',');
+  cmd->add_option("--target-viewpoint", args->target_viewpoint, "x,y,z [m]: the target scanner's position in the target frame")
+      ->expected(3)->delimiter(',');
   cmd->add_option("--seed", args->seed, "Seed of the coarse solver (RANSAC samples)")->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "No summary on stdout");
   cmd->callback([&run, args]() { run = [args]() { return run_register(*args); }; });

@@ -9,6 +9,7 @@
 #include "io/text_parse.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -33,6 +34,7 @@ struct PcdField {
 
 struct PcdHeader {
   std::vector<PcdField> fields;
+  std::optional<Eigen::Isometry3d> viewpoint;  // absent when the header gives the default identity
   std::uint64_t points = 0;
   DataKind data = DataKind::Ascii;
   std::size_t data_offset = 0;  // first payload byte
@@ -47,6 +49,21 @@ struct KeywordLine {
 };
 
 std::string header_line(std::size_t n) { return "header line " + std::to_string(n); }
+
+/// VIEWPOINT tx ty tz qw qx qy qz as the sensor pose; the default "0 0 0 1 0 0 0", which writers
+/// put in whatever the sensor was, states nothing and gives none.
+std::optional<Eigen::Isometry3d> viewpoint_pose(const double (&v)[7], const std::string& path, std::size_t line) {
+  const bool is_default = v[0] == 0 && v[1] == 0 && v[2] == 0 && v[3] == 1 && v[4] == 0 && v[5] == 0 && v[6] == 0;
+  if (is_default) return std::nullopt;
+  const Eigen::Quaterniond q(v[3], v[4], v[5], v[6]);
+  if (!(std::abs(q.norm() - 1.0) < 1e-3)) {
+    throw InputError(path, header_line(line), "VIEWPOINT quaternion (qw qx qy qz) is not of unit length");
+  }
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = q.normalized().toRotationMatrix();
+  T.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
+  return T;
+}
 
 std::optional<ScalarType> pcd_type(char letter, std::uint64_t size) {
   switch (letter) {
@@ -205,10 +222,11 @@ PcdHeader parse_header(const std::string& path, std::string_view bytes) {
     } else if (iequals(kw, "POINTS")) {
       points = entry;
     } else if (iequals(kw, "VIEWPOINT")) {
-      double v = 0.0;
+      double v[7] = {};
       bool ok = entry.values.size() == 7;
-      for (std::string_view s : entry.values) ok = ok && parse_double(s, v);
+      for (std::size_t k = 0; ok && k < 7; ++k) ok = parse_double(entry.values[k], v[k]) && std::isfinite(v[k]);
       if (!ok) throw InputError(path, header_line(ln), "VIEWPOINT expects 7 numbers (tx ty tz qw qx qy qz)");
+      h.viewpoint = viewpoint_pose(v, path, ln);
     } else if (iequals(kw, "DATA")) {
       const std::string_view kind = entry.values.size() == 1 ? entry.values[0] : std::string_view();
       if (iequals(kind, "ascii")) {
@@ -402,6 +420,19 @@ void read_compressed(const std::string& path, std::string_view bytes, const PcdH
 
 constexpr const char* kPcdExpected = "a PCD header";
 
+/// The VIEWPOINT values of a sensor pose, shortest exact digits; the default identity without one.
+std::string viewpoint_text(const std::optional<Eigen::Isometry3d>& pose) {
+  if (!pose) return "0 0 0 1 0 0 0";
+  const Eigen::Quaterniond q(pose->linear());
+  const Eigen::Vector3d t = pose->translation();
+  std::string s;
+  for (double v : {t.x(), t.y(), t.z(), q.w(), q.x(), q.y(), q.z()}) {
+    if (!s.empty()) s += ' ';
+    append_number(s, v);
+  }
+  return s;
+}
+
 }  // namespace
 
 PointCloud read_pcd(const std::string& path) { return read_pcd_bytes(read_file_bytes(path, kPcdExpected), path); }
@@ -415,6 +446,7 @@ PointCloud read_pcd_bytes(std::string_view bytes, const std::string& name) {
     case DataKind::Binary: read_binary(name, bytes, h, cloud); break;
     case DataKind::Compressed: read_compressed(name, bytes, h, cloud); break;
   }
+  cloud.sensor_pose = h.viewpoint;
   return cloud;
 }
 
@@ -434,7 +466,7 @@ void write_pcd(const std::string& path, const PointCloud& cloud, const WriteOpti
   out += "\nCOUNT";
   for (std::size_t k = 0; k < fields.size(); ++k) out += " 1";
   const std::string n = std::to_string(cloud.size());
-  out += "\nWIDTH " + n + "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + n + "\nDATA ";
+  out += "\nWIDTH " + n + "\nHEIGHT 1\nVIEWPOINT " + viewpoint_text(cloud.sensor_pose) + "\nPOINTS " + n + "\nDATA ";
   out += options.binary ? "binary\n" : "ascii\n";
   append_data_section(out, cloud, fields, stride, options.binary);
   write_file_bytes(path, out);

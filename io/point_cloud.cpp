@@ -35,6 +35,7 @@ PointCloud PointCloud::transformed(const Eigen::Isometry3d& T_to_from) const {
   for (auto& p : out.points) p = T_to_from * p;
   const Eigen::Matrix3d R = T_to_from.linear();
   for (auto& n : out.normals) n = R * n;
+  if (out.sensor_pose) out.sensor_pose = T_to_from * *out.sensor_pose;
   return out;
 }
 
@@ -46,6 +47,7 @@ PointCloud PointCloud::select(const std::vector<std::size_t>& indices) const {
   select_attribute(ring, out.ring, indices);
   select_attribute(rgb, out.rgb, indices);
   select_attribute(normals, out.normals, indices);
+  out.sensor_pose = sensor_pose;
   return out;
 }
 

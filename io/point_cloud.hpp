@@ -11,6 +11,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,9 @@ struct PointCloud {
   std::vector<std::uint16_t> ring;              ///< laser / beam index
   std::vector<std::array<std::uint8_t, 3>> rgb; ///< colour, 0..255 per channel
   std::vector<Eigen::Vector3d> normals;         ///< unit surface normals
+  /// The scanner's pose in the cloud's frame, when the file states one (a PCD VIEWPOINT other than
+  /// the default identity, an E57 scan pose): where the normals face and the rays came from.
+  std::optional<Eigen::Isometry3d> sensor_pose;
 
   std::size_t size() const { return points.size(); }
   bool empty() const { return points.empty(); }
@@ -38,8 +42,8 @@ struct PointCloud {
   /// A cloud of the points at `indices` (in that order), attributes carried along.
   PointCloud select(const std::vector<std::size_t>& indices) const;
 
-  /// The cloud moved by the rigid transform T_to_from (points mapped, normals rotated, the other
-  /// attributes carried along unchanged).
+  /// The cloud moved by the rigid transform T_to_from (points mapped, normals rotated, the sensor
+  /// pose moved, the other attributes carried along unchanged).
   PointCloud transformed(const Eigen::Isometry3d& T_to_from) const;
 
   /// Removes points with a non-finite coordinate; returns how many were removed.

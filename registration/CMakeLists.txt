@@ -13,10 +13,12 @@ add_library(georeg_registration
   search/ndt_map.cpp
   search/voxel_map.cpp
   preprocess/covariance.cpp
+  preprocess/cloud_scale.cpp
   preprocess/preprocess.cpp
   fine/registration.cpp
   fine/registration_result.cpp
   fine/stability.cpp
+  fine/validity.cpp
   coarse/coarse_registration.cpp
   coarse/feature_matching.cpp
   coarse/fpfh.cpp

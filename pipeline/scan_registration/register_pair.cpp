@@ -10,9 +10,11 @@
 #include "io/point_cloud_io.hpp"
 #include "io/target_csv.hpp"
 #include "pipeline/scan_registration/registration_report.hpp"
+#include "registration/preprocess/cloud_scale.hpp"
 #include "registration/targets/target_matching.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
@@ -81,6 +83,68 @@ nlohmann::json coarse_failure_json(const RegisterPairJob& job, nlohmann::json co
   return j;
 }
 
+/// An unset voxel keeps this many source points (registration/preprocess/cloud_scale.hpp): enough for
+/// a well-conditioned pose and a fast one.
+constexpr std::size_t kAutoVoxelPoints = 5000;
+
+/// An option as given, or by its rule from `base`.
+ResolvedScale::Value given_or(const std::optional<double>& given, double factor, double base, const char* rule) {
+  if (given) return {*given, "given"};
+  return {factor * base, rule};
+}
+
+/// The scale options of the job: given ones as they are, the others from the source's spacing.
+ResolvedScale resolve_scale(const ScaleChoice& c, const io::PointCloud& source) {
+  ResolvedScale r;
+  r.point_spacing = registration::median_point_spacing(source.points);
+  r.voxel = c.voxel ? ResolvedScale::Value{*c.voxel, "given"}
+                    : ResolvedScale::Value{registration::voxel_keeping(source.points, kAutoVoxelPoints),
+                                           "the largest that keeps " + std::to_string(kAutoVoxelPoints) + " source points"};
+  // Without downsampling the spacing itself is the grain the gate and cells are measured in.
+  const double grain = r.voxel.value > 0.0 ? r.voxel.value : r.point_spacing;
+  r.max_correspondence = given_or(c.max_correspondence, 4.0, grain, "4 voxels");
+  r.ndt_resolution = given_or(c.ndt_resolution, 4.0, grain, "4 voxels");
+  r.coarse_voxel = given_or(c.coarse_voxel, 2.0, grain, "2 voxels");
+  r.coarse_noise = given_or(c.coarse_noise, 1.0, r.coarse_voxel.value, "1 coarse voxel");
+  return r;
+}
+
+/// The job's options with the resolved scale in place.
+void apply_scale(const ResolvedScale& scale, registration::RegistrationOptions& fine,
+                 registration::CoarseOptions& features) {
+  fine.voxel_size = scale.voxel.value;
+  fine.max_correspondence_distance = scale.max_correspondence.value;
+  fine.ndt_resolution = scale.ndt_resolution.value;
+  registration::CoarseOptions scaled = registration::CoarseOptions::for_voxel(scale.coarse_voxel.value);
+  scaled.solver.solver = features.solver.solver;
+  scaled.solver.seed = features.solver.seed;
+  scaled.solver.noise_bound = scale.coarse_noise.value;
+  scaled.threads = features.threads;
+  features = scaled;
+}
+
+/// The scanner position of a cloud: given, else stated by its file.
+std::optional<Eigen::Vector3d> viewpoint_of(const std::optional<Eigen::Vector3d>& given, const io::PointCloud& cloud) {
+  if (given) return given;
+  if (cloud.sensor_pose) return cloud.sensor_pose->translation();
+  return std::nullopt;
+}
+
+/// Normals toward the scanners when both are known, else from the clouds' shape; says which.
+std::string orient_normals(const RegisterPairJob& job, const io::PointCloud& source, const io::PointCloud& target,
+                           registration::CoarseOptions& features) {
+  const auto vs = viewpoint_of(job.source_viewpoint, source), vt = viewpoint_of(job.target_viewpoint, target);
+  if (vs && vt) {
+    features.normal_orientation = registration::NormalOrientation::TowardViewpoint;
+    features.source_viewpoint = *vs;
+    features.target_viewpoint = *vt;
+    return "toward the scanner positions";
+  }
+  features.normal_orientation = registration::NormalOrientation::AwayFromLocalCentroid;
+  return std::string("from each cloud's shape (no scanner position for the ") +
+         (vs ? "target" : vt ? "source" : "source and the target") + ")";
+}
+
 /// Runs the stages the job names; fills `out` (coarse record, fine result) and returns false when
 /// the coarse stage failed.
 bool run_stages(const RegisterPairJob& job, const io::PointCloud& source, const io::PointCloud& target,
@@ -90,6 +154,7 @@ bool run_stages(const RegisterPairJob& job, const io::PointCloud& source, const 
     registration::CoarseToFineResult ctf = registration::coarse_to_fine(source, target, job.features, job.fine);
     out.coarse_report = ctf.coarse.brief_report();
     coarse_j = coarse_json(ctf.coarse, job.features);
+    coarse_j["normal_orientation"] = out.normal_orientation;
     if (!ctf.coarse.valid) {
       out.json = coarse_failure_json(job, coarse_j, ctf.coarse.message);
       return false;
@@ -113,17 +178,50 @@ bool run_stages(const RegisterPairJob& job, const io::PointCloud& source, const 
   return true;
 }
 
-/// Writes the aligned cloud (if asked) and result.json; removes the cloud again if the JSON fails.
-void commit_outputs(const RegisterPairJob& job, const io::PointCloud& source, const RegisterPairOutcome& out) {
-  if (!job.aligned.empty()) {
+/// The scale options as used and where each came from.
+nlohmann::json scale_json(const ResolvedScale& s) {
+  const auto value = [](const ResolvedScale::Value& v) { return nlohmann::json{{"value", v.value}, {"from", v.from}}; };
+  return {{"point_spacing", s.point_spacing},       {"voxel_size", value(s.voxel)},
+          {"max_correspondence_distance", value(s.max_correspondence)},
+          {"ndt_resolution", value(s.ndt_resolution)}, {"coarse_voxel", value(s.coarse_voxel)},
+          {"coarse_noise_bound", value(s.coarse_noise)}};
+}
+
+/// Writes the aligned cloud (if asked, and the outcome valid or forced) and result.json; removes
+/// the cloud again if the JSON fails.
+void commit_outputs(const RegisterPairJob& job, const io::PointCloud& source, RegisterPairOutcome& out) {
+  out.aligned_written = !job.aligned.empty() && (out.valid || job.force_aligned);
+  if (out.aligned_written) {
     const auto aligned = std::make_unique<io::PointCloud>(source.transformed(out.fine.T_target_source));
     io::write_point_cloud(job.aligned, *aligned);
   }
   try {
     io::write_json_file(job.out, out.json);
   } catch (...) {
-    if (!job.aligned.empty()) std::remove(job.aligned.c_str());
+    if (out.aligned_written) std::remove(job.aligned.c_str());
     throw;
+  }
+}
+
+/// The verdict of the whole job into the outcome and its JSON.
+void record_verdict(const RegisterPairJob& job, RegisterPairOutcome& out) {
+  if (out.coarse_failed) {
+    out.reasons = {"coarse registration failed: " + out.coarse_report};
+  } else {
+    out.reasons = out.fine.reasons;
+  }
+  out.valid = out.reasons.empty();
+  out.json["valid"] = out.valid;
+  out.json["reasons"] = out.reasons;
+  out.json["input_points"] = {{"source", out.source_points}, {"target", out.target_points}};
+  out.json["scale"] = scale_json(out.scale);
+  if (job.coarse == CoarseStage::Features && out.json.contains("coarse")) {
+    // The whole run's time: the fine stages plus the coarse one.
+    const double coarse_ms = out.json["coarse"].value("time_ms", 0.0);
+    if (out.json.contains("timing_ms")) {
+      out.json["timing_ms"]["coarse"] = coarse_ms;
+      out.json["timing_ms"]["total"] = out.json["timing_ms"].value("total", 0.0) + coarse_ms;
+    }
   }
 }
 
@@ -145,20 +243,30 @@ void RegisterPairJob::validate() const {
   if (coarse == CoarseStage::Features) validate_as("coarse options", features);
 }
 
-RegisterPairOutcome register_pair(const RegisterPairJob& job) {
-  job.validate();
-  const Eigen::Isometry3d init = job.init.empty() ? Eigen::Isometry3d::Identity() : io::read_transform_text(job.init);
+RegisterPairOutcome register_pair(const RegisterPairJob& given) {
+  given.validate();
+  const Eigen::Isometry3d init =
+      given.init.empty() ? Eigen::Isometry3d::Identity() : io::read_transform_text(given.init);
   // Targets first: their files are small, so their errors come before the clouds are read.
   registration::TargetAlignmentResult targets;
   nlohmann::json targets_j;
-  if (job.coarse == CoarseStage::Targets) targets_j = coarse_by_targets(job.targets, targets);
-  const io::PointCloud source = load_cloud(job.source, "source");
-  const io::PointCloud target = load_cloud(job.target, "target");
+  if (given.coarse == CoarseStage::Targets) targets_j = coarse_by_targets(given.targets, targets);
+  const io::PointCloud source = load_cloud(given.source, "source");
+  const io::PointCloud target = load_cloud(given.target, "target");
 
   RegisterPairOutcome out;
+  out.source_points = source.size();
+  out.target_points = target.size();
+  RegisterPairJob job = given;
+  out.scale = resolve_scale(job.scale, source);
+  apply_scale(out.scale, job.fine, job.features);
+  job.validate();  // the resolved scale too, before any work
+  if (job.coarse == CoarseStage::Features) out.normal_orientation = orient_normals(job, source, target, job.features);
+
   nlohmann::json coarse_j;
   if (!run_stages(job, source, target, init, targets, targets_j, out, coarse_j)) {
     out.coarse_failed = true;
+    record_verdict(job, out);
     io::write_json_file(job.out, out.json);
     return out;
   }
@@ -166,25 +274,43 @@ RegisterPairOutcome register_pair(const RegisterPairJob& job) {
   out.json["source"] = job.source;
   out.json["target"] = job.target;
   if (job.coarse != CoarseStage::None) out.json["coarse"] = coarse_j;
+  record_verdict(job, out);
   commit_outputs(job, source, out);
   return out;
 }
 
 std::string summary_text(const RegisterPairJob& job, const RegisterPairOutcome& outcome) {
-  std::string s;
+  const ResolvedScale& sc = outcome.scale;
+  std::string s = format("georeg register: source %zu points, target %zu points; point spacing %.3g m\n",
+                         outcome.source_points, outcome.target_points, sc.point_spacing);
+  s += format("  voxel %.4g m (%s), gate %.4g m (%s)", sc.voxel.value, sc.voxel.from.c_str(),
+              sc.max_correspondence.value, sc.max_correspondence.from.c_str());
+  if (job.fine.method == registration::Method::NDT) {
+    s += format(", NDT cell %.4g m (%s)", sc.ndt_resolution.value, sc.ndt_resolution.from.c_str());
+  }
+  if (job.coarse == CoarseStage::Features) {
+    s += format(", coarse voxel %.4g m (%s)", sc.coarse_voxel.value, sc.coarse_voxel.from.c_str());
+  }
+  s += "\n";
+  if (!outcome.normal_orientation.empty()) s += "  normals oriented " + outcome.normal_orientation + "\n";
   if (job.coarse == CoarseStage::Features) s += "georeg register coarse: " + outcome.coarse_report + "\n";
   if (job.coarse == CoarseStage::Targets) s += "georeg register coarse (targets): " + outcome.coarse_report + "\n";
   for (const std::string& note : outcome.notes) s += "  " + note + "\n";
   const registration::RegistrationResult& r = outcome.fine;
   s += "georeg register (" + std::string(registration::to_string(job.fine.method)) + "): " + r.brief_report() + "\n";
+  s += format("  downsampled to %zu source and %zu target points\n", r.num_source_points, r.num_target_points);
   const Eigen::Vector3d t = r.T_target_source.translation();
   const double angle_deg = Eigen::AngleAxisd(r.T_target_source.linear()).angle() * 180.0 / kPi;
   s += format("  T_target_source: rotation %.4f deg, translation (%.4f, %.4f, %.4f) m\n", angle_deg, t.x(), t.y(),
               t.z());
   double total = 0.0;
   for (const auto& stage : r.timing_ms) total += stage.second;
-  s += format("  time %.1f ms; wrote %s\n", total, job.out.c_str());
+  s += format("  time %.1f ms; wrote %s%s\n", total, job.out.c_str(),
+              outcome.aligned_written ? (" and " + job.aligned).c_str() : "");
+  for (const std::string& note : r.notes) s += "  note: " + note + "\n";
   if (!r.converged) s += "  warning: not converged: " + r.message + "\n";
+  s += outcome.valid ? "  valid: yes\n" : "  valid: NO\n";
+  for (const std::string& why : outcome.reasons) s += "    " + why + "\n";
   return s;
 }
 

@@ -19,6 +19,9 @@ nlohmann::json registration_json(const registration::RegistrationResult& r,
                                  const registration::RegistrationOptions& o) {
   nlohmann::json j;
   j["T_target_source"] = matrix_json(r.T_target_source.matrix());
+  j["valid"] = r.valid;
+  j["reasons"] = r.reasons;
+  j["notes"] = r.notes;
   j["converged"] = r.converged;
   j["termination"] = registration::to_string(r.termination);
   j["message"] = r.message;
@@ -26,6 +29,7 @@ nlohmann::json registration_json(const registration::RegistrationResult& r,
   j["fitness"] = r.fitness;
   j["inlier_rmse"] = r.inlier_rmse;
   j["num_inliers"] = r.num_inliers;
+  j["points"] = {{"source", r.num_source_points}, {"target", r.num_target_points}};
   j["final_cost"] = r.final_cost;
   j["information"] = matrix_json(r.information);
   j["covariance"] = matrix_json(r.covariance);
@@ -55,6 +59,12 @@ nlohmann::json registration_json(const registration::RegistrationResult& r,
       {"kernel_scale", o.kernel.scale},
       {"max_iterations", o.max_iterations},
       {"threads", o.threads},
+      {"validity",
+       {{"min_fitness", o.validity.min_fitness},
+        {"min_inliers", o.validity.min_inliers},
+        {"max_plane_spread", o.validity.max_plane_spread},
+        {"max_ndt_cell_fraction", o.validity.max_ndt_cell_fraction},
+        {"min_ndt_cell_voxels", o.validity.min_ndt_cell_voxels}}},
   };
   return j;
 }

@@ -1,6 +1,7 @@
 #include "registration/fine/registration.hpp"
 
 #include "core/enum_names.hpp"
+#include "core/format.hpp"
 #include "core/options.hpp"
 #include "registration/preprocess/covariance.hpp"
 #include "registration/factors/gicp_factor.hpp"
@@ -67,6 +68,7 @@ void RegistrationOptions::validate() const {
   if (!(degeneracy_threshold >= 0.0)) throw std::invalid_argument("degeneracy_threshold must be >= 0");
   if (threads < 1) throw std::invalid_argument("threads must be >= 1");
   if (pyramid_levels < 1 || pyramid_levels > 6) throw std::invalid_argument("pyramid_levels must be in 1..6");
+  validate_as("validity", validity);
 }
 
 namespace {
@@ -293,6 +295,54 @@ void record_termination(RegistrationResult& result) {
   }
 }
 
+/// A pose scores worse than another when its fitness is lower by more than this fraction: near an
+/// optimum the fitness moves by a few tenths of a percent from pose to pose without meaning.
+constexpr double kFitnessLossTolerance = 0.02;
+
+/// The finest level's source points and target tree, which judge every pose the run considers:
+/// a coarse level's result (pyramid_levels) and, for the verdict, the start.
+struct FineJudge {
+  std::vector<Eigen::Vector3d> source;
+  KdTree target;
+  double gate;
+  int threads;
+  double target_extent = 0.0;  ///< RMS distance of the target points from their centroid [m]
+
+  FineJudge(std::vector<Eigen::Vector3d> source_points, const std::vector<Eigen::Vector3d>& target_points,
+            const RegistrationOptions& opt)
+      : source(std::move(source_points)), target(target_points), gate(opt.max_correspondence_distance),
+        threads(opt.threads) {
+    if (target_points.empty()) return;
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (const auto& p : target_points) c += p;
+    c /= static_cast<double>(target_points.size());
+    double sum_sq = 0.0;
+    for (const auto& p : target_points) sum_sq += (p - c).squaredNorm();
+    target_extent = std::sqrt(sum_sq / static_cast<double>(target_points.size()));
+  }
+  double fitness(const Eigen::Isometry3d& T_local) const { return inlier_fraction(source, target, T_local, gate, threads); }
+};
+
+/// The verdict of validity.hpp on the finished result.
+void record_verdict(const QualityFigures& q, const FineJudge& judge, double start_fitness,
+                    const RegistrationOptions& opt, RegistrationResult& result) {
+  ValidityEvidence e;
+  e.no_overlap = result.termination == Termination::TooFewCorrespondences;
+  e.degenerate = result.degenerate;
+  e.degeneracy_ratio = result.degeneracy_ratio;
+  e.fitness = q.fitness;
+  e.num_inliers = q.num_inliers;
+  e.inlier_rmse = q.inlier_rmse;
+  e.plane_rmse = q.plane_rmse;
+  e.start_fitness = start_fitness;
+  e.gate = opt.max_correspondence_distance;
+  e.voxel = opt.voxel_size;
+  e.ndt_cell = opt.method == Method::NDT ? opt.ndt_resolution : 0.0;
+  e.target_extent = judge.target_extent;
+  result.reasons = validity_reasons(e, opt.validity);
+  result.valid = result.reasons.empty();
+}
+
 }  // namespace
 
 RegistrationResult register_clouds(const io::PointCloud& source_cloud, const io::PointCloud& target_cloud,
@@ -315,6 +365,11 @@ RegistrationResult register_clouds(const io::PointCloud& source_cloud, const io:
   // Coarse-to-fine pyramid: level l uses 2^l times the voxel, gate and NDT cell; the finest level
   // (l = 0) is the one the options describe and the one the result reports on.
   Eigen::Isometry3d T_local = shift.inverse() * init_T_target_source * shift;
+  const FineJudge judge(source_pyramid[0], target_pyramid[0], opt);
+  result.num_source_points = source_pyramid[0].size();
+  result.num_target_points = target_pyramid[0].size();
+  const double start_fitness = judge.fitness(T_local);
+  double level_start_fitness = start_fitness;
   LevelData level;
   LinearSystem final_system;
   int total_iterations = 0;
@@ -329,13 +384,27 @@ RegistrationResult register_clouds(const io::PointCloud& source_cloud, const io:
       result.termination = Termination::InsufficientPoints;
       result.message = "need at least 10 finite points after downsampling (source " +
                        std::to_string(level.source.size()) + ", target " + std::to_string(level.target.size()) + ")";
+      result.reasons = {"insufficient points: " + result.message};
       return result;
     }
     const RegistrationOptions level_opt = level_options(opt, lp, l, levels);
-    T_local = optimise_level(level, level_opt, T_local, result, final_system, on_iteration);
+    const Eigen::Isometry3d T_level = optimise_level(level, level_opt, T_local, result, final_system, on_iteration);
     total_iterations += result.iterations;
     timer.lap("optimize");
-    if (result.termination == Termination::TooFewCorrespondences) break;
+    if (result.termination == Termination::TooFewCorrespondences) {
+      T_local = T_level;
+      break;
+    }
+    if (l > 0) {
+      const double level_fitness = judge.fitness(T_level);
+      if (level_fitness < (1.0 - kFitnessLossTolerance) * level_start_fitness) {
+        result.notes.push_back(format("pyramid level %d set aside: fitness %.3f at the finest level, %.3f at its start",
+                                      l, level_fitness, level_start_fitness));
+        continue;
+      }
+      level_start_fitness = level_fitness;
+    }
+    T_local = T_level;
   }
   result.iterations = total_iterations;
 
@@ -343,6 +412,7 @@ RegistrationResult register_clouds(const io::PointCloud& source_cloud, const io:
   record_precision(final_system, q, opt, result);
   result.T_target_source = shift * T_local * shift.inverse();
   record_termination(result);
+  record_verdict(q, judge, start_fitness, opt, result);
   timer.lap("evaluate");
   return result;
 }

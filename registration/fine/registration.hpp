@@ -12,8 +12,9 @@
 // bit-identical for every thread count.
 
 #include "io/point_cloud.hpp"
-#include "registration/fine/registration_result.hpp"
 #include "registration/factors/robust_kernel.hpp"
+#include "registration/fine/registration_result.hpp"
+#include "registration/fine/validity.hpp"
 
 #include <functional>
 #include <string>
@@ -49,7 +50,9 @@ struct RegistrationOptions {
 
   /// Multi-resolution: level l (coarsest first) registers with 2^l times voxel_size,
   /// max_correspondence_distance and ndt_resolution, each level starting from the previous one's
-  /// pose; this widens the basin of convergence. 1 = single level; voxel_size = 0 (no
+  /// pose; this widens the basin of convergence. A coarse level's pose is kept only if the finest
+  /// level (its points, the final gate) scores it no worse than the pose it started from (fitness
+  /// at most 2 % lower), so a coarse level cannot slide a good start away. 1 = single level; voxel_size = 0 (no
   /// downsampling) also means a single level.
   int pyramid_levels = 3;
 
@@ -65,6 +68,8 @@ struct RegistrationOptions {
   double degeneracy_threshold = 1e-3;  ///< degeneracy_ratio below this flags the result
 
   int threads = 1;
+
+  ValidityOptions validity;        ///< bounds of the result's verdict
 
   void validate() const;  ///< throws std::invalid_argument naming the bad field
 };

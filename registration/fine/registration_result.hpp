@@ -29,9 +29,15 @@ struct RegistrationResult {
   int iterations = 0;
   Termination termination = Termination::InsufficientPoints;
   std::string message;  ///< one line a person can read: why it stopped
+  /// The verdict (validity.hpp): false when the result cannot be trusted, whatever `converged` says;
+  /// `reasons` says why, one line per failed test. An invalid result still holds what was found.
+  bool valid = false;
+  std::vector<std::string> reasons;
+  std::vector<std::string> notes;  ///< what the run decided on the way (a pyramid level's pose set aside)
 
   // Quality at the final pose, measured alike for every method: nearest target point within the
   // final correspondence gate, for the (downsampled) source points.
+  std::size_t num_source_points = 0, num_target_points = 0;  ///< finest level, after downsampling
   std::size_t num_inliers = 0;
   double fitness = 0.0;      ///< inlier fraction of source points
   double inlier_rmse = 0.0;  ///< RMS Euclidean distance of inliers [m]

@@ -19,6 +19,21 @@ Eigen::Vector3d local_normal(const KdTree& tree, std::uint32_t j, int k, std::ve
 }
 }  // namespace
 
+double inlier_fraction(const std::vector<Eigen::Vector3d>& source, const KdTree& target, const Eigen::Isometry3d& T,
+                       double max_distance, int threads) {
+  if (source.empty()) return 0.0;
+  const double max_sq = max_distance * max_distance;
+  const long n = static_cast<long>(source.size());
+  long hits = 0;
+#pragma omp parallel for schedule(static) reduction(+ : hits) num_threads(threads)
+  for (long i = 0; i < n; ++i) {
+    std::uint32_t j = 0;
+    double d2 = 0.0;
+    hits += target.nearest(T * source[static_cast<std::size_t>(i)], j, d2, max_sq) ? 1 : 0;
+  }
+  return static_cast<double>(hits) / static_cast<double>(n);
+}
+
 QualityFigures evaluate_alignment(const std::vector<Eigen::Vector3d>& source, const KdTree& target,
                                   const Eigen::Isometry3d& T, double max_distance,
                                   const std::vector<Eigen::Matrix3d>& target_covs, int num_neighbors,
@@ -68,6 +83,7 @@ QualityFigures evaluate_alignment(const std::vector<Eigen::Vector3d>& source, co
   std::vector<std::uint32_t> idx(static_cast<std::size_t>(num_neighbors));
   std::vector<double> d2(static_cast<std::size_t>(num_neighbors));
   Matrix6d G = Matrix6d::Zero();
+  double plane_sum_sq = 0.0;
   for (std::size_t i : used) {
     const std::uint32_t j = match[i];
     Eigen::Vector3d nrm;
@@ -76,11 +92,14 @@ QualityFigures evaluate_alignment(const std::vector<Eigen::Vector3d>& source, co
     } else {
       nrm = plane_normal(target_covs[j]);
     }
+    const double r = nrm.dot(T * source[i] - target.points()[j]);
+    plane_sum_sq += r * r;
     Vector6d g;
     g.head<3>() = (target.points()[j] - centroid).cross(nrm) / L;
     g.tail<3>() = nrm;
     G.noalias() += g * g.transpose();
   }
+  q.plane_rmse = std::sqrt(plane_sum_sq / static_cast<double>(used.size()));
   Eigen::SelfAdjointEigenSolver<Matrix6d> eig(G, Eigen::EigenvaluesOnly);
   const double lmax = eig.eigenvalues()(5);
   q.degeneracy_ratio = lmax > 0.0 ? std::max(0.0, eig.eigenvalues()(0)) / lmax : 0.0;

@@ -5,7 +5,8 @@
 // sampling for the ICP algorithm", sec. 3): the 6x6 matrix sum g g^T with g = [(p x n) / L; n]
 // over inlier pairs (L = RMS radius of the points, so rotation and translation are commensurate);
 // the ratio of its smallest to largest eigenvalue tends to 0 when a motion slides freely
-// (a plane, a corridor, a cylinder).
+// (a plane, a corridor, a cylinder). The same sampled pairs give the point-to-plane residuals,
+// whose spread tells an alignment from unrelated surfaces (validity.hpp).
 
 #include "registration/search/kdtree.hpp"
 
@@ -19,12 +20,17 @@ struct QualityFigures {
   std::size_t num_inliers = 0;
   double fitness = 0.0;
   double inlier_rmse = 0.0;  ///< [m]
+  double plane_rmse = 0.0;   ///< RMS point-to-plane residual of the sampled inliers [m]
   double degeneracy_ratio = 0.0;
 };
 
 /// Normals of the matched target points come from `target_covs` (smallest eigenvector) when given,
 /// else from `num_neighbors` neighbours; at most ~2000 evenly strided inliers are used, which is
 /// plenty for the eigenvalue ratio.
+/// Fitness alone (inlier fraction of `source` within `max_distance`), for comparing two poses.
+double inlier_fraction(const std::vector<Eigen::Vector3d>& source, const KdTree& target,
+                       const Eigen::Isometry3d& T_target_source, double max_distance, int threads);
+
 QualityFigures evaluate_alignment(const std::vector<Eigen::Vector3d>& source, const KdTree& target,
                                   const Eigen::Isometry3d& T_target_source, double max_distance,
                                   const std::vector<Eigen::Matrix3d>& target_covs, int num_neighbors,

@@ -1,0 +1,80 @@
+#include "registration/fine/validity.hpp"
+
+#include "core/format.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace georeg::registration {
+
+namespace {
+
+void overlap_reasons(const ValidityEvidence& e, const ValidityOptions& o, std::vector<std::string>& out) {
+  if (e.no_overlap) {
+    out.push_back("no overlap: fewer than 6 correspondences within the gate at the final pose");
+    return;
+  }
+  if (e.fitness < o.min_fitness) {
+    out.push_back(format("too little overlap: fitness %.3f, under %.2f of the source lies within the %.3g m gate",
+                         e.fitness, o.min_fitness, e.gate));
+  }
+  if (e.num_inliers < o.min_inliers) {
+    out.push_back(format("too few inliers: %zu within the gate, at least %zu are needed for a 6-parameter pose",
+                         e.num_inliers, o.min_inliers));
+  }
+}
+
+void spread_reasons(const ValidityEvidence& e, const ValidityOptions& o, std::vector<std::string>& out) {
+  if (e.num_inliers == 0 || !(e.gate > 0.0)) return;
+  const double plane = e.plane_rmse / e.gate;
+  if (plane > o.max_plane_spread) {
+    out.push_back(format("not aligned: point-to-plane residuals spread over the gate (RMS %.3g m = %.2f of the %.3g m "
+                         "gate, above %.2f; unrelated surfaces give about 0.33)",
+                         e.plane_rmse, plane, e.gate, o.max_plane_spread));
+  }
+}
+
+void scale_reasons(const ValidityEvidence& e, const ValidityOptions& o, std::vector<std::string>& out) {
+  if (e.voxel > 0.0 && e.gate < e.voxel) {
+    out.push_back(format("gate %.3g m below the voxel %.3g m: correspondences between voxel centroids are cut off "
+                         "(give a --max-corr of 2-4 voxels)",
+                         e.gate, e.voxel));
+  }
+  if (e.ndt_cell > 0.0 && e.target_extent > 0.0 && e.ndt_cell > o.max_ndt_cell_fraction * e.target_extent) {
+    out.push_back(format("NDT cell %.3g m too large for the target (extent %.3g m): a few cells cannot shape its "
+                         "distribution (give an --ndt-resolution of 2-4 voxels)",
+                         e.ndt_cell, e.target_extent));
+  }
+  if (e.ndt_cell > 0.0 && e.voxel > 0.0 && e.ndt_cell < o.min_ndt_cell_voxels * e.voxel) {
+    out.push_back(format("NDT cell %.3g m under %.1f voxels of %.3g m: too few points per cell", e.ndt_cell,
+                         o.min_ndt_cell_voxels, e.voxel));
+  }
+}
+
+}  // namespace
+
+void ValidityOptions::validate() const {
+  if (!(min_fitness >= 0.0 && min_fitness < 1.0)) throw std::invalid_argument("min_fitness must be in [0, 1)");
+  if (!(max_plane_spread > 0.0) || !std::isfinite(max_plane_spread)) {
+    throw std::invalid_argument("max_plane_spread must be finite and > 0");
+  }
+  if (!(max_ndt_cell_fraction > 0.0)) throw std::invalid_argument("max_ndt_cell_fraction must be > 0");
+  if (!(min_ndt_cell_voxels >= 0.0)) throw std::invalid_argument("min_ndt_cell_voxels must be >= 0");
+}
+
+std::vector<std::string> validity_reasons(const ValidityEvidence& e, const ValidityOptions& o) {
+  std::vector<std::string> out;
+  overlap_reasons(e, o, out);
+  if (!e.no_overlap) spread_reasons(e, o, out);
+  if (e.degenerate) {
+    out.push_back(format("degenerate: the geometry leaves a direction unconstrained (degeneracy ratio %.2g)",
+                         e.degeneracy_ratio));
+  }
+  if (e.fitness < 0.98 * e.start_fitness) {
+    out.push_back(format("moved away: fitness %.3f at the result, %.3f at the start", e.fitness, e.start_fitness));
+  }
+  scale_reasons(e, o, out);
+  return out;
+}
+
+}  // namespace georeg::registration
