@@ -8,16 +8,27 @@ else()
   get_filename_component(GEOREG_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
 endif()
 
-# georeg_add_test(name sources... LIBS libs...) — one GoogleTest executable, registered with CTest.
+# Paths for the tests (data, sources, the georeg binary) in one generated header.
+set(GEOREG_BIN_PATH "$<TARGET_FILE:georeg>")
+set(GEOREG_TEST_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated)
+configure_file(support/test_config.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/test_config.hpp.gen @ONLY)
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/support/test_config.hpp
+     INPUT ${CMAKE_CURRENT_BINARY_DIR}/test_config.hpp.gen)
+
+# One precompiled header for every test file: gtest, Eigen and the standard headers they share.
+# The test targets compile with identical flags (no per-target definitions), so one PCH serves all.
+add_library(georeg_test_pch OBJECT support/precompiled.cpp)
+target_link_libraries(georeg_test_pch PRIVATE GTest::gtest Eigen3::Eigen)
+target_precompile_headers(georeg_test_pch PRIVATE support/precompiled.hpp)
+
+# georeg_add_test(name SOURCES sources... LIBS libs...) — one GoogleTest executable, registered with
+# CTest test by test.
 function(georeg_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  target_compile_definitions(${name} PRIVATE
-    GEOREG_DATA_DEFAULT="${GEOREG_DATA_DIR}"
-    GEOREG_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data"
-    GEOREG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests ${GEOREG_TEST_GENERATED})
+  target_precompile_headers(${name} REUSE_FROM georeg_test_pch)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "GEOREG_DATA=${GEOREG_DATA_DIR}")
 endfunction()
 

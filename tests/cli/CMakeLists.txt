@@ -1,7 +1,8 @@
-# One test executable per georeg subcommand; each runs the built binary (GEOREG_BIN), so each
-# depends on the georeg target. The Cli fixture is cli_fixture.hpp, GeorefCli georef_fixture.hpp.
-foreach(name register georef trajectory sensors las convert odometry general)
-  georeg_add_test(test_cli_${name} SOURCES test_cli_${name}.cpp LIBS georeg::io nlohmann_json::nlohmann_json)
-  target_compile_definitions(test_cli_${name} PRIVATE GEOREG_BIN="$<TARGET_FILE:georeg>" GEOREG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(test_cli_${name} georeg)
-endforeach()
+# The CLI tests, one file per georeg subcommand, in one executable that runs the built binary
+# (GEOREG_BIN, support/test_config.hpp). The Cli fixture is cli_fixture.hpp, GeorefCli georef_fixture.hpp.
+georeg_add_test(test_cli
+  SOURCES
+    test_cli_register.cpp test_cli_georef.cpp test_cli_trajectory.cpp test_cli_sensors.cpp test_cli_las.cpp
+    test_cli_convert.cpp test_cli_odometry.cpp test_cli_general.cpp
+  LIBS georeg::io nlohmann_json::nlohmann_json)
+add_dependencies(test_cli georeg)

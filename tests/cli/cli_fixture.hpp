@@ -3,6 +3,7 @@
 // in a fresh work dir, captures exit code, stdout and stderr, and checks a failure: one `error:`
 // line on stderr, a non-zero exit code and nothing written.
 
+#include "support/test_config.hpp"
 #include "support/scratch_dir.hpp"
 
 #include <gtest/gtest.h>

@@ -2,6 +2,7 @@
 // CSV, stream inspection, the comma2k19 calibration from .npy streams and from mapped CSV, and bad
 // input as one `error:` line.
 
+#include "support/test_config.hpp"
 #include "cli_fixture.hpp"
 #include "support/data.hpp"
 

@@ -3,6 +3,7 @@
 // evaluation of TUM files with a window and alignment, and bad configuration or input as one
 // `error:` line.
 
+#include "support/test_config.hpp"
 #include "cli_fixture.hpp"
 #include "support/data.hpp"
 #include "support/scratch_dir.hpp"

@@ -1,5 +1,6 @@
-georeg_add_test(test_simulate_scene SOURCES test_simulate_scene.cpp LIBS georeg::pipeline)
-georeg_add_test(test_georeference SOURCES test_georeference.cpp LIBS georeg::pipeline)
-georeg_add_test(test_georeference_with_filter SOURCES test_georeference_with_filter.cpp LIBS georeg::pipeline)
-georeg_add_test(test_boresight_calibration SOURCES test_boresight_calibration.cpp LIBS georeg::pipeline)
-georeg_add_test(test_las_info SOURCES test_las_info.cpp LIBS georeg::pipeline)
+# One executable for the pipeline tests, one file per job.
+georeg_add_test(test_pipeline
+  SOURCES
+    test_simulate_scene.cpp test_georeference.cpp test_georeference_with_filter.cpp test_boresight_calibration.cpp
+    test_las_info.cpp
+  LIBS georeg::pipeline)

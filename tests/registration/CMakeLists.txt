@@ -1,21 +1,9 @@
-georeg_add_test(test_lie SOURCES test_lie.cpp LIBS georeg::registration)
-georeg_add_test(test_robust_kernel SOURCES test_robust_kernel.cpp LIBS georeg::registration)
-georeg_add_test(test_voxel_hash SOURCES test_voxel_hash.cpp LIBS georeg::registration)
-georeg_add_test(test_preprocess SOURCES test_preprocess.cpp LIBS georeg::registration)
-georeg_add_test(test_kdtree SOURCES test_kdtree.cpp LIBS georeg::registration)
-georeg_add_test(test_voxel_map SOURCES test_voxel_map.cpp LIBS georeg::registration)
-georeg_add_test(test_covariance SOURCES test_covariance.cpp LIBS georeg::registration)
-georeg_add_test(test_fine_registration SOURCES test_fine_registration.cpp LIBS georeg::registration)
-georeg_add_test(test_registration_options SOURCES test_registration_options.cpp LIBS georeg::registration)
-georeg_add_test(test_registration_real SOURCES test_registration_real.cpp LIBS georeg::registration georeg::io)
-georeg_add_test(test_fpfh SOURCES test_fpfh.cpp LIBS georeg::registration georeg::simulation georeg::io)
-georeg_add_test(test_feature_matching SOURCES test_feature_matching.cpp LIBS georeg::registration georeg::io)
-georeg_add_test(test_max_clique SOURCES test_max_clique.cpp LIBS georeg::registration)
-georeg_add_test(test_gnc_tls SOURCES test_gnc_tls.cpp LIBS georeg::registration georeg::simulation)
-georeg_add_test(test_robust_global SOURCES test_robust_global.cpp LIBS georeg::registration georeg::simulation)
-georeg_add_test(test_coarse_to_fine SOURCES test_coarse_to_fine.cpp LIBS georeg::registration georeg::simulation georeg::io)
-georeg_add_test(test_lidar_odometry SOURCES test_lidar_odometry.cpp LIBS georeg::registration georeg::io)
-georeg_add_test(test_target_alignment SOURCES test_target_alignment.cpp LIBS georeg::targets georeg::simulation georeg::io)
-georeg_add_test(test_target_detection SOURCES test_target_detection.cpp LIBS georeg::targets georeg::simulation georeg::io)
-georeg_add_test(test_coarse_bunny SOURCES test_coarse_bunny.cpp LIBS georeg::registration georeg::simulation georeg::io)
-georeg_add_test(test_target_end_to_end SOURCES test_target_end_to_end.cpp LIBS georeg::targets georeg::simulation georeg::io)
+# One executable for the registration tests, one file per component.
+georeg_add_test(test_registration
+  SOURCES
+    test_lie.cpp test_robust_kernel.cpp test_voxel_hash.cpp test_preprocess.cpp test_kdtree.cpp test_voxel_map.cpp
+    test_covariance.cpp test_fine_registration.cpp test_registration_options.cpp test_registration_real.cpp
+    test_fpfh.cpp test_feature_matching.cpp test_max_clique.cpp test_gnc_tls.cpp test_robust_global.cpp
+    test_coarse_to_fine.cpp test_coarse_bunny.cpp test_lidar_odometry.cpp
+    test_target_alignment.cpp test_target_detection.cpp test_target_end_to_end.cpp
+  LIBS georeg::targets georeg::registration georeg::simulation georeg::io)

@@ -1,6 +1,7 @@
 #pragma once
 // Where tests find the real data: $GEOREG_DATA, else the folder CMake found at configure time.
 
+#include "support/test_config.hpp"
 #include <cstdlib>
 #include <string>
 

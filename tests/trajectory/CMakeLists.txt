@@ -1,12 +1,8 @@
-georeg_add_test(test_geodesy SOURCES test_geodesy.cpp LIBS georeg::trajectory)
-georeg_add_test(test_time_series SOURCES test_time_series.cpp LIBS georeg::trajectory)
-georeg_add_test(test_statistics SOURCES test_statistics.cpp LIBS georeg::trajectory)
-georeg_add_test(test_calibration SOURCES test_calibration.cpp LIBS georeg::trajectory)
-georeg_add_test(test_kalman_update SOURCES test_kalman_update.cpp LIBS georeg::trajectory)
-georeg_add_test(test_variance_components SOURCES test_variance_components.cpp LIBS georeg::trajectory georeg::simulation)
-georeg_add_test(test_ins_comma2k19 SOURCES test_ins_comma2k19.cpp LIBS georeg::pipeline)
-georeg_add_test(test_simulate SOURCES test_simulate.cpp LIBS georeg::trajectory georeg::simulation)
-georeg_add_test(test_evaluate SOURCES test_evaluate.cpp LIBS georeg::trajectory)
-georeg_add_test(test_planar_filter SOURCES test_planar_filter.cpp LIBS georeg::pipeline)
-georeg_add_test(test_pose_trajectory_io SOURCES test_pose_trajectory_io.cpp LIBS georeg::trajectory)
-georeg_add_test(test_ins_simulated SOURCES test_ins_simulated.cpp LIBS georeg::trajectory georeg::simulation)
+# One executable for the trajectory tests, one file per component (the comma2k19 and planar runs go
+# through the pipeline's trajectory configuration).
+georeg_add_test(test_trajectory
+  SOURCES
+    test_geodesy.cpp test_time_series.cpp test_statistics.cpp test_calibration.cpp test_kalman_update.cpp
+    test_variance_components.cpp test_simulate.cpp test_evaluate.cpp test_pose_trajectory_io.cpp
+    test_ins_simulated.cpp test_ins_comma2k19.cpp test_planar_filter.cpp
+  LIBS georeg::pipeline georeg::simulation georeg::trajectory)

@@ -1,6 +1,7 @@
 // The 3-D INS/GNSS/odometer filter and smoother on the real comma2k19 drive, against the fused
 // camera reference (folder README): accuracy, outage bridging, outlier handling.
 
+#include "support/test_config.hpp"
 #include "io/sensor_csv.hpp"
 #include "core/constants.hpp"
 #include "pipeline/navigation/sensor_calibration.hpp"
