@@ -11,3 +11,4 @@ add_executable(georeg
 )
 target_link_libraries(georeg PRIVATE georeg::pipeline CLI11::CLI11)
 set_target_properties(georeg PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+georeg_precompile(georeg)

@@ -32,9 +32,11 @@ struct PlanarSensors {
 PlanarSensors planar_sensors(const TrajectoryConfig& c) {
   PlanarSensors s;
   s.latency = c.options.gnss_latency_s;
-  s.odo_scale = c.calibration ? c.calibration->odometer_scale : 1.0 + c.options.odometer_scale_error;
+  const bool scale_known = c.calibration && c.calibration->odometer_scale_estimated;
+  const bool offset_known = c.calibration && c.calibration->gyro_offset_estimated;
+  s.odo_scale = scale_known ? c.calibration->odometer_scale : 1.0 + c.options.odometer_scale_error;
   // calibrate_sensors' offset is for the clockwise rate (minus body up): up = gyro_z + offset.
-  s.gyro_offset = c.calibration ? c.calibration->gyro_z_offset_rad_per_s : -c.options.gyro_bias.z();
+  s.gyro_offset = offset_known ? c.calibration->gyro_z_offset_rad_per_s : -c.options.gyro_bias.z();
   // Noise from the configuration: horizontal fix sigma, odometer sigma, the gyro's white noise over
   // its sample interval (at least 3 mrad/s: a held sample also carries its quantisation and bias rest).
   const double imu_dt = c.inputs.imu.size() > 1 ? (c.inputs.imu.back().t_s - c.inputs.imu.front().t_s) / (c.inputs.imu.size() - 1) : 0.01;

@@ -8,6 +8,7 @@
 #include "io/npy.hpp"
 #include "pipeline/navigation/sensor_streams.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -16,10 +17,80 @@ namespace georeg::pipeline {
 
 namespace tj = trajectory;
 
+namespace {
+
+/// Median of the positive steps of `t` [s] (0 for fewer than two samples).
+double median_step(const std::vector<double>& t) {
+  std::vector<double> dt;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    if (t[i] > t[i - 1]) dt.push_back(t[i] - t[i - 1]);
+  }
+  if (dt.empty()) return 0.0;
+  std::nth_element(dt.begin(), dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2), dt.end());
+  return dt[dt.size() / 2];
+}
+
+/// Steps i -> i + 1 that no vehicle drives: across an outage (over 3 median intervals), or farther
+/// from the distance the Doppler speeds give than kJumpM (a displaced or multipath fix).
+std::vector<bool> unusable_steps(const GnssStream& gnss, const std::vector<Eigen::Vector2d>& en) {
+  constexpr double kJumpM = 3.0;
+  const double typical = median_step(gnss.t_s);
+  std::vector<bool> bad(en.size(), false);
+  for (std::size_t i = 0; i + 1 < en.size(); ++i) {
+    const double dt = gnss.t_s[i + 1] - gnss.t_s[i];
+    const double doppler_m = 0.5 * (gnss.speed_mps[i] + gnss.speed_mps[i + 1]) * dt;
+    const bool gap = !(dt > 0.0) || dt > 3.0 * typical;
+    bad[i] = gap || std::abs((en[i + 1] - en[i]).norm() - doppler_m) > kJumpM;
+  }
+  return bad;
+}
+
+/// GNSS speeds from positions by central differences over +-k fixes (k = 5: 1 s at 10 Hz, the
+/// time of the middle fix), only over windows of usable steps.
+tj::ScalarSeries position_speeds(const GnssStream& gnss, const std::vector<Eigen::Vector2d>& en, tj::TimeScale scale) {
+  constexpr std::size_t k = 5;
+  const std::vector<bool> bad = unusable_steps(gnss, en);
+  tj::ScalarSeries out;
+  out.name = "gnss_position_speed";
+  out.time_scale = scale;
+  const std::size_t n = en.size();
+  for (std::size_t i = k; i + k < n; ++i) {
+    if (std::any_of(bad.begin() + static_cast<std::ptrdiff_t>(i - k), bad.begin() + static_cast<std::ptrdiff_t>(i + k),
+                    [](bool b) { return b; }))
+      continue;
+    const double v = (en[i + k] - en[i - k]).norm() / (gnss.t_s[i + k] - gnss.t_s[i - k]);
+    out.push_back(gnss.t_s[i], Eigen::Matrix<double, 1, 1>(v));
+  }
+  return out;
+}
+
+/// One latency estimate, or a warning naming the series and why.
+bool estimate_one_latency(const tj::ScalarSeries& gnss_speed, const tj::ScalarSeries& odometer,
+                          const tj::LatencyOptions& opt, double& tau, double& sigma, std::vector<std::string>& warnings) {
+  try {
+    const tj::LatencyResult r = tj::estimate_latency(gnss_speed, odometer, opt);
+    if (r.converged) {
+      tau = r.tau_s;
+      sigma = r.sigma_s;
+      return true;
+    }
+    warnings.push_back("gnss latency (" + gnss_speed.name + " against the odometer) did not converge: " + r.termination);
+  } catch (const std::invalid_argument& e) {
+    warnings.push_back("gnss latency (" + gnss_speed.name + " against the odometer): " + e.what());
+  }
+  return false;
+}
+
+}  // namespace
+
 SensorCalibration calibrate_sensors(const GnssStream& gnss, const tj::ScalarSeries& yaw_rate_radps,
                                     const tj::ScalarSeries& odometer_speed_mps) {
+  SensorCalibration c;
   const std::size_t n = gnss.t_s.size();
-  if (n < 20) throw std::invalid_argument("gnss: need at least 20 fixes, got " + std::to_string(n));
+  if (n < 20) {
+    c.warnings.push_back("gnss: need at least 20 fixes to calibrate, got " + std::to_string(n));
+    return c;
+  }
   const tj::EnuFrame frame(tj::Geodetic::from_degrees(gnss.lat_deg[0], gnss.lon_deg[0], gnss.h_m[0]));
   std::vector<Eigen::Vector2d> en(n);
   std::vector<double> course_rad(n);
@@ -28,40 +99,44 @@ SensorCalibration calibrate_sensors(const GnssStream& gnss, const tj::ScalarSeri
     en[i] = p.enu_m.head<2>();
     course_rad[i] = gnss.course_deg[i] * kPi / 180.0;
   }
-  SensorCalibration c;
-  const tj::CalibrationEstimate scale = tj::odometer_scale_from_gnss(gnss.t_s, en, odometer_speed_mps, 100.0, 10.0);
-  c.odometer_scale = scale.value;
-  c.odometer_scale_sigma = scale.sigma_mean;
-  c.odometer_baselines = scale.baselines();
-  const tj::CalibrationEstimate gyro = tj::gyro_z_offset_from_gnss(gnss.t_s, course_rad, yaw_rate_radps, 10.0);
-  c.gyro_z_offset_rad_per_s = gyro.value;
-  c.gyro_z_offset_rad_per_s_sigma = gyro.sigma_mean;
+  try {
+    const tj::CalibrationEstimate scale = tj::odometer_scale_from_gnss(gnss.t_s, en, odometer_speed_mps, 100.0, 10.0);
+    c.odometer_scale = scale.value;
+    c.odometer_scale_sigma = scale.sigma_mean;
+    c.odometer_baselines = scale.baselines();
+    c.odometer_scale_estimated = true;
+  } catch (const std::invalid_argument& e) {
+    c.warnings.push_back(std::string("odometer scale: ") + e.what());
+  }
+  try {
+    const tj::CalibrationEstimate gyro = tj::gyro_z_offset_from_gnss(gnss.t_s, course_rad, yaw_rate_radps, 10.0);
+    c.gyro_z_offset_rad_per_s = gyro.value;
+    c.gyro_z_offset_rad_per_s_sigma = gyro.sigma_mean;
+    c.gyro_offset_estimated = true;
+  } catch (const std::invalid_argument& e) {
+    c.warnings.push_back(std::string("gyro z offset: ") + e.what());
+  }
 
-  // Both speeds agree at rest, so no offset is fitted; the scale absorbs the odometer's.
+  // Both speeds agree at rest, so no offset is fitted; the scale absorbs the odometer's. The
+  // streams share one clock, so the GNSS series take the odometer's time scale.
   tj::LatencyOptions opt;
   opt.fit_offset = false;
-  // The streams share one clock, so the GNSS series take the odometer's time scale.
+  opt.max_gap_s = 1.0;
+  // Over spans split by an outage the fit converges slowly (residuals at the spans' ends move in
+  // and out of reach of the shifted odometer), so it gets more than the default iterations.
+  opt.max_iterations = 200;
   const tj::ScalarSeries doppler =
       tj::make_scalar_series("gnss_doppler_speed", odometer_speed_mps.time_scale, gnss.t_s, gnss.speed_mps);
-  const tj::LatencyResult speed = tj::estimate_latency(doppler, odometer_speed_mps, opt);
-  // Central differences over +-k fixes (k = 5: 1 s at 10 Hz) keep the time of the middle fix.
-  constexpr std::size_t k = 5;
-  tj::ScalarSeries from_positions;
-  from_positions.name = "gnss_position_speed";
-  from_positions.time_scale = odometer_speed_mps.time_scale;
-  for (std::size_t i = k; i + k < n; ++i) {
-    const double v = (en[i + k] - en[i - k]).norm() / (gnss.t_s[i + k] - gnss.t_s[i - k]);
-    from_positions.push_back(gnss.t_s[i], Eigen::Matrix<double, 1, 1>(v));
+  const tj::ScalarSeries from_positions = position_speeds(gnss, en, odometer_speed_mps.time_scale);
+  const bool speed_ok = estimate_one_latency(doppler, odometer_speed_mps, opt, c.gnss_speed_latency_s,
+                                             c.gnss_speed_latency_s_sigma, c.warnings);
+  const bool position_ok = estimate_one_latency(from_positions, odometer_speed_mps, opt, c.gnss_position_latency_s,
+                                                c.gnss_position_latency_s_sigma, c.warnings);
+  c.latency_estimated = speed_ok && position_ok;
+  if (!c.latency_estimated) {
+    c.gnss_speed_latency_s = c.gnss_speed_latency_s_sigma = 0.0;
+    c.gnss_position_latency_s = c.gnss_position_latency_s_sigma = 0.0;
   }
-  const tj::LatencyResult position = tj::estimate_latency(from_positions, odometer_speed_mps, opt);
-  if (!speed.converged || !position.converged) {
-    throw std::invalid_argument("gnss: latency against the odometer did not converge (" +
-                                (speed.converged ? position.termination : speed.termination) + ")");
-  }
-  c.gnss_speed_latency_s = speed.tau_s;
-  c.gnss_speed_latency_s_sigma = speed.sigma_s;
-  c.gnss_position_latency_s = position.tau_s;
-  c.gnss_position_latency_s_sigma = position.sigma_s;
   return c;
 }
 
@@ -135,6 +210,12 @@ SensorCalibration calibrate_sensors_from_files(const SensorCalibrationJob& job) 
     odo = read_scalar_stream(job.odo, job.odo_map, job.odo_stream);
   }
   const SensorCalibration c = calibrate_sensors(gnss, gyro, odo);
+  if (!c.complete()) {
+    // Asked for by name, a calibration that cannot be made is an error, not a default.
+    std::string why;
+    for (const std::string& w : c.warnings) why += (why.empty() ? "" : "; ") + w;
+    throw std::invalid_argument(why);
+  }
   if (!job.out.empty()) write_calibration_yaml(job.out, c);
   return c;
 }

@@ -25,14 +25,22 @@ struct GnssStream {
 };
 
 struct SensorCalibration {
-  double odometer_scale = 0.0, odometer_scale_sigma = 0.0;
+  double odometer_scale = 1.0, odometer_scale_sigma = 0.0;
   double gyro_z_offset_rad_per_s = 0.0, gyro_z_offset_rad_per_s_sigma = 0.0;
   double gnss_speed_latency_s = 0.0, gnss_speed_latency_s_sigma = 0.0;
   double gnss_position_latency_s = 0.0, gnss_position_latency_s_sigma = 0.0;
   std::size_t odometer_baselines = 0, gyro_baselines = 0;
+  /// Which estimates succeeded; a failed one keeps its neutral value (scale 1, offset and
+  /// latencies 0, sigma 0) and says why in `warnings`.
+  bool odometer_scale_estimated = false, gyro_offset_estimated = false, latency_estimated = false;
+  std::vector<std::string> warnings;
+  bool complete() const { return odometer_scale_estimated && gyro_offset_estimated && latency_estimated; }
 };
 
-/// Throws std::invalid_argument naming the stream when data are too short or do not overlap.
+/// Each estimate on the clean spans of the streams: the GNSS speeds from positions leave out
+/// windows across an outage (a step over 3 median fix intervals) or a displaced fix (a step that
+/// disagrees with the Doppler speeds by more than 3 m), and no interpolation bridges a gap over
+/// 1 s. An estimate that still fails is reported in `warnings`, never thrown.
 SensorCalibration calibrate_sensors(const GnssStream& gnss, const trajectory::ScalarSeries& yaw_rate_radps,
                                     const trajectory::ScalarSeries& odometer_speed_mps);
 

@@ -1,5 +1,6 @@
 #include "pipeline/navigation/trajectory_config.hpp"
 
+#include "core/format.hpp"
 #include "io/error.hpp"
 #include "io/yaml_reader.hpp"
 #include "pipeline/navigation/sensor_calibration.hpp"
@@ -163,6 +164,9 @@ tj::ScalarSeries read_odometer(const StreamFiles& f, YAML::Node& root, Trajector
   return odometer;
 }
 
+/// The latency prior's sigma when `auto` cannot estimate one [s]: receivers report fixes 0-0.3 s late.
+constexpr double kFallbackLatencySigmaS = 0.1;
+
 /// GNSS latency: "auto" estimates it from the sensors (GNSS positions against odometer speed and
 /// the gyro), otherwise the configured value and sigma.
 void gnss_latency(const io::YamlReader& r, const YAML::Node& gnss, const std::string& latency, const GnssStream& fixes,
@@ -176,9 +180,20 @@ void gnss_latency(const io::YamlReader& r, const YAML::Node& gnss, const std::st
     for (const auto& s : c.inputs.imu) yaw_rate.push_back(s.t_s, Eigen::Matrix<double, 1, 1>(-s.gyro.z()));
     const SensorCalibration cal = calibrate_sensors(fixes, yaw_rate, odometer);
     c.calibration = cal;
-    o.gnss_latency_s = cal.gnss_position_latency_s;
-    o.initial_gnss_latency_sigma_s = cal.gnss_position_latency_s_sigma;
-    c.latency_source = "sensors (calibrate_sensors)";
+    for (const std::string& w : cal.warnings) c.warnings.push_back("gnss.latency_s auto: " + w);
+    if (cal.latency_estimated) {
+      o.gnss_latency_s = cal.gnss_position_latency_s;
+      o.initial_gnss_latency_sigma_s = cal.gnss_position_latency_s_sigma;
+      c.latency_source = "sensors (calibrate_sensors)";
+    } else {
+      // The prior the filter starts from instead; it still estimates the latency as a state.
+      o.gnss_latency_s = 0.0;
+      o.initial_gnss_latency_sigma_s = r.number(gnss, "gnss", "latency_sigma_s", kFallbackLatencySigmaS);
+      c.latency_source = "prior (auto failed)";
+      c.warnings.push_back(format("gnss.latency_s auto: no estimate from the sensors; the filter starts from 0 s "
+                                  "+- %.3g s (gnss.latency_sigma_s) and estimates it",
+                                  o.initial_gnss_latency_sigma_s));
+    }
   } else {
     o.gnss_latency_s = r.as_number(gnss["latency_s"] ? gnss["latency_s"] : YAML::Node(0.0), "gnss.latency_s");
     o.initial_gnss_latency_sigma_s = r.number(gnss, "gnss", "latency_sigma_s", 0.0);

@@ -55,7 +55,9 @@ struct TrajectoryConfig {
   trajectory::InsInputs inputs;
   trajectory::InsOptions options;
   trajectory::Geodetic origin;      ///< tangent-frame origin: the first GNSS fix
-  std::string latency_source;       ///< "config" or "sensors (calibrate_sensors)"
+  std::string latency_source;       ///< "config", "sensors (calibrate_sensors)" or "prior (auto failed)"
+  /// What an automatic estimate could not do, and what was used instead; never fatal.
+  std::vector<std::string> warnings;
   /// With `latency_s: auto`: the whole sensor calibration (odometer scale, gyro offset, latencies),
   /// which the planar models use as fixed corrections.
   std::optional<SensorCalibration> calibration;

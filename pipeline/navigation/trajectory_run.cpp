@@ -175,7 +175,9 @@ TrajectoryRun run_trajectory(const TrajectoryJob& job, const std::function<void(
 }
 
 std::string summary_text(const TrajectoryJob& job, const TrajectoryRun& run) {
-  return run.planar ? planar_summary(job, run) : ins_summary(job, run);
+  std::string out = run.planar ? planar_summary(job, run) : ins_summary(job, run);
+  for (const std::string& w : run.config.warnings) out += "  warning: " + w + "\n";
+  return out;
 }
 
 }  // namespace georeg::pipeline
