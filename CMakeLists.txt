@@ -29,12 +29,6 @@ find_package(OpenMP REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
-# georeg_precompile(target): the library's precompiled header of core/precompiled.hpp (Eigen and
-# the standard library), so its files do not each parse them again.
-function(georeg_precompile target)
-  target_precompile_headers(${target} PRIVATE ${PROJECT_SOURCE_DIR}/core/precompiled.hpp)
-endfunction()
-
 # Headers are included from the repository root: "registration/fine/registration.hpp".
 add_subdirectory(core)
 add_subdirectory(io)

@@ -98,6 +98,7 @@ void add_convert_command(CLI::App& app, Command& run) {
   cmd->add_flag("--ascii", a->ascii, "PCD / PLY: ascii instead of binary");
   cmd->add_option("--precision", a->precision, "PCD / PLY coordinates: auto (float32 if lossless to 0.1 mm), float32 or float64")
       ->check(CLI::IsMember({"auto", "float32", "float64"}));
+  cmd->footer("Example:\n  georeg convert scan.pcd scan.las");
   cmd->callback([&run, a]() { run = [a]() { return run_convert(*a); }; });
 }
 

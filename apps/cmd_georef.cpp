@@ -2,10 +2,9 @@
 // (pipeline/georeferencing/georeference_run.hpp), progress on a terminal, the summary.
 
 #include "apps/commands.hpp"
+#include "apps/console.hpp"
 
 #include "pipeline/georeferencing/georeference_run.hpp"
-
-#include <unistd.h>
 
 #include <cstdio>
 #include <memory>
@@ -18,19 +17,21 @@ namespace {
 struct GeorefArgs {
   pipeline::GeoreferenceJob job;
   std::string deskew = "on";
-  bool quiet = false;
+  Console console;
 };
 
 int run_georef(GeorefArgs& a) {
   if (a.deskew != "on" && a.deskew != "off") throw std::invalid_argument("--deskew: expected on or off, got '" + a.deskew + "'");
   a.job.deskew = a.deskew == "on";
-  const bool show = !a.quiet && ::isatty(2);  // progress for people, not for logs
   const pipeline::GeoreferenceRun run =
       pipeline::run_georeference(a.job, [&](std::size_t done, std::size_t total, std::uint64_t points) {
-        if (show) std::fprintf(stderr, "\rgeoref: frame %zu/%zu, %llu points", done, total, static_cast<unsigned long long>(points));
+        char line[128];
+        std::snprintf(line, sizeof line, "georef: frame %zu/%zu, %llu points", done, total,
+                      static_cast<unsigned long long>(points));
+        a.console.progress(line);
       });
-  if (show) std::fprintf(stderr, "\n");
-  std::fputs(pipeline::summary_text(a.job, run).c_str(), stdout);
+  a.console.end_progress();
+  a.console.summary(pipeline::summary_text(a.job, run));
   return 0;
 }
 
@@ -53,7 +54,8 @@ void add_georef_command(CLI::App& app, Command& run) {
   cmd->add_option("--min-range", a->job.min_range_m, "drop points closer than this [m]");
   cmd->add_option("--max-range", a->job.max_range_m, "drop points farther than this [m] (0: no limit)");
   cmd->add_option("--resolution", a->job.resolution_m, "LAS coordinate resolution [m] (default 0.0001)")->check(CLI::PositiveNumber);
-  cmd->add_flag("--quiet", a->quiet, "no progress on stderr");
+  a->console.add_flags(*cmd);
+  cmd->footer("Example:\n  georeg georef --trajectory traj.csv --scans frames/ --calib calib.yaml --crs EPSG:32632 --out cloud.las");
   cmd->callback([&run, a]() { run = [a]() { return run_georef(*a); }; });
 }
 

@@ -26,6 +26,7 @@ void add_las_command(CLI::App& app, Command& run) {
   CLI::App* info = las->add_subcommand("info", "Print a LAS file's header, VLRs, counts by return and class, bounds");
   info->add_option("file", args->file, "LAS file (1.0–1.4)")->required();
   info->add_flag("--json", args->json, "Print JSON instead of text");
+  info->footer("Example:\n  georeg las info survey.las --json");
   info->callback([&run, args]() {
     run = [args]() {
       const pipeline::LasInfo report = pipeline::read_las_info(args->file);

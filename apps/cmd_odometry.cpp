@@ -3,6 +3,7 @@
 // a progress line per scan, the summary.
 
 #include "apps/commands.hpp"
+#include "apps/console.hpp"
 
 #include "pipeline/scan_registration/lidar_odometry_run.hpp"
 
@@ -22,7 +23,7 @@ struct OdometryArgs {
   double voxel = 0.25;
   double min_range = 2.0, max_range = 100.0;
   int threads = 1;
-  bool quiet = false;
+  Console console;
 };
 
 int run_odometry(OdometryArgs& a) {
@@ -44,13 +45,13 @@ int run_odometry(OdometryArgs& a) {
   opt.max_range = a.max_range;
   const pipeline::LidarOdometryRun run =
       pipeline::run_lidar_odometry(job, [&](std::size_t k, std::size_t n, const registration::OdometryFrame& f) {
-        if (!a.quiet) {
-          std::fprintf(stderr, "\rframe %zu/%zu  fitness %.3f  gate %.2f m  %.0f ms", k + 1, n, f.registration.fitness,
-                       f.gate_m, f.time_ms);
-        }
+        char line[128];
+        std::snprintf(line, sizeof line, "frame %zu/%zu  fitness %.3f  gate %.2f m  %.0f ms", k + 1, n,
+                      f.registration.fitness, f.gate_m, f.time_ms);
+        a.console.progress(line);
       });
-  if (!a.quiet) std::fprintf(stderr, "\n");
-  std::fputs(pipeline::summary_text(job, run).c_str(), stdout);
+  a.console.end_progress();
+  a.console.summary(pipeline::summary_text(job, run));
   return 0;
 }
 
@@ -76,7 +77,8 @@ void add_odometry_command(CLI::App& app, Command& run) {
   cmd->add_option("--prior-sigma-deg", a->job.prior_sigma_deg, "Prior attitude sigma when the file has none [deg]")
       ->capture_default_str();
   cmd->add_option("--threads", a->threads, "Threads of the registration")->capture_default_str();
-  cmd->add_flag("--quiet", a->quiet, "No progress line");
+  a->console.add_flags(*cmd);
+  cmd->footer("Example:\n  georeg odometry --scans sequence/velodyne --out odometry.tum --prior gnss_ins.csv --deskew on");
   cmd->callback([&run, a]() { run = [a]() { return run_odometry(*a); }; });
 }
 

@@ -1,5 +1,7 @@
 #include "apps/commands.hpp"
+#include "apps/console.hpp"
 
+#include "io/error.hpp"
 #include "pipeline/scan_registration/register_pair.hpp"
 
 #include <iostream>
@@ -22,7 +24,7 @@ struct RegisterArgs {
   std::string target_matching = "id";
   std::vector<double> source_viewpoint, target_viewpoint;  // x,y,z [m]
   std::uint64_t seed = 1;
-  bool quiet = false;
+  Console console;
 };
 
 /// parse(text), with a parse error reported under the flag the user typed.
@@ -67,15 +69,46 @@ void build_job(RegisterArgs& a) {
   if (!a.target_viewpoint.empty()) job.target_viewpoint = Eigen::Vector3d(a.target_viewpoint.data());
 }
 
+/// An options error in the user's words: "options.voxel_size must be ..." names the flag instead.
+[[noreturn]] void rethrow_with_flag(const std::invalid_argument& e) {
+  static const std::pair<const char*, const char*> kFlags[] = {
+      {"options.voxel_size", "--voxel"},
+      {"options.max_correspondence_distance", "--max-corr"},
+      {"options.initial_gate_factor", "--gate-factor"},
+      {"options.num_neighbors", "--neighbors"},
+      {"options.ndt_resolution", "--ndt-resolution"},
+      {"options.kernel.scale", "--kernel-scale"},
+      {"options.max_iterations", "--max-iterations"},
+      {"options.pyramid_levels", "--pyramid"},
+      {"options.threads", "--threads"},
+      {"coarse options.voxel_size", "--coarse-voxel"},
+      {"coarse options.solver.noise_bound", "--coarse-noise"},
+      {"target options.alpha_w", "--target-alpha"},
+  };
+  const std::string what = e.what();
+  for (const auto& [field, flag] : kFlags) {
+    const std::string f = field;
+    if (what.rfind(f + " ", 0) == 0) throw std::invalid_argument(std::string(flag) + ": " + what.substr(f.size() + 1));
+  }
+  throw e;
+}
+
 /// Exit 0 for a valid registration, 3 for none (result.json says why); --quiet never hides the 3.
 int run_register(RegisterArgs& a) {
   build_job(a);
-  const pipeline::RegisterPairOutcome outcome = pipeline::register_pair(a.job);
+  pipeline::RegisterPairOutcome outcome;
+  try {
+    outcome = pipeline::register_pair(a.job);
+  } catch (const io::InputError&) {
+    throw;
+  } catch (const std::invalid_argument& e) {
+    rethrow_with_flag(e);
+  }
   if (outcome.coarse_failed) {
     std::cerr << "error: coarse registration failed: " << outcome.coarse_report << "\n";
     return 3;
   }
-  if (!a.quiet) std::cout << pipeline::summary_text(a.job, outcome);
+  a.console.summary(pipeline::summary_text(a.job, outcome));
   if (!outcome.valid) {
     std::string why;
     for (const std::string& r : outcome.reasons) why += (why.empty() ? "" : "; ") + r;
@@ -126,7 +159,11 @@ void add_register_command(CLI::App& app, Command& run) {
   cmd->add_option("--target-viewpoint", args->target_viewpoint, "x,y,z [m]: the target scanner's position in the target frame")
       ->expected(3)->delimiter(',');
   cmd->add_option("--seed", args->seed, "Seed of the coarse solver (RANSAC samples)")->capture_default_str();
-  cmd->add_flag("--quiet", args->quiet, "No summary on stdout");
+  args->console.add_flags(*cmd);
+  cmd->footer("Example (two scans in any relative pose):\n"
+              "  georeg register --source scan2.ply --target scan1.ply --coarse fpfh --out result.json --aligned scan2_in_1.ply\n"
+              "Exit codes: 0 a valid registration, 1 bad input, 2 bad command line, 3 no valid registration "
+              "(result.json holds the estimate and the reasons).");
   cmd->callback([&run, args]() { run = [args]() { return run_register(*args); }; });
 }
 

@@ -57,6 +57,7 @@ void add_sensors_command(CLI::App& app, Command& run) {
   ins->add_option("files", *inspect_files, "Log files")->required();
   ins->add_option("--format", *inspect_format, "nmea | csv | kfgins | obgins (default: by extension, .csv = fixes CSV)");
   ins->add_option("--map", *inspect_map, "Column map (YAML) of an IMU / odometer CSV: report its streams");
+  ins->footer("Example:\n  georeg sensors inspect drive.nmea   # or: georeg sensors inspect imu.csv --map imu_map.yaml");
   ins->callback([&run, inspect_files, inspect_format, inspect_map]() {
     run = [inspect_files, inspect_format, inspect_map]() { return inspect(*inspect_files, *inspect_format, *inspect_map); };
   });
@@ -68,6 +69,7 @@ void add_sensors_command(CLI::App& app, Command& run) {
   conv->add_option("--out", *out, "Fixes CSV to write")->required();
   conv->add_option("--format", *format, "nmea | csv | kfgins | obgins (default: by extension)");
   conv->add_option("--week", *week, "GPS week of kfgins / obgins seconds of week (else no date: t_unix_s empty)");
+  conv->footer("Example:\n  georeg sensors convert drive.nmea --out fixes.csv");
   conv->callback([&run, in, out, format, week]() {
     run = [in, out, format, week]() { return convert(*in, *out, *format, *week); };
   });
@@ -86,6 +88,7 @@ void add_sensors_command(CLI::App& app, Command& run) {
   calc->add_option("--odo-stream", cal->odo_stream, "csv: speed stream of the odometer map")->capture_default_str();
   calc->add_option("--gyro-column", cal->gyro_column, "Column of the yaw-rate axis (positive clockwise from above)")->capture_default_str();
   calc->add_option("--odo-column", cal->odo_column, "Column of the speed")->capture_default_str();
+  calc->footer("Example:\n  georeg sensors calibrate --gnss log/GNSS/live_gnss_ublox --imu log/IMU/gyro --odo log/CAN/speed --out calib.yaml");
   calc->callback([&run, cal]() { run = [cal]() { return calibrate(*cal); }; });
 }
 

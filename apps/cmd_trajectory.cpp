@@ -3,6 +3,7 @@
 // the summary. `georeg trajectory evaluate` is its subcommand (apps/cmd_trajectory_evaluate.cpp).
 
 #include "apps/commands.hpp"
+#include "apps/console.hpp"
 
 #include "pipeline/navigation/trajectory_run.hpp"
 
@@ -16,17 +17,23 @@ namespace {
 
 struct TrajectoryArgs {
   pipeline::TrajectoryJob job;
-  bool quiet = false;
+  Console console;
 };
 
-int run_trajectory(const TrajectoryArgs& a) {
-  if (a.job.config.empty()) throw std::invalid_argument("--config is required (or use `georeg trajectory evaluate`)");
-  if (a.job.out.empty()) throw std::invalid_argument("--out is required");
-  const pipeline::TrajectoryRun run = pipeline::run_trajectory(a.job, [&](double f) {
-    if (!a.quiet) std::fprintf(stderr, "\rforward filter %3.0f %%", 100.0 * f);
-  });
-  if (!a.quiet && run.ins) std::fprintf(stderr, "\n");
-  std::fputs(pipeline::summary_text(a.job, run).c_str(), stdout);
+int run_trajectory(TrajectoryArgs& a) {
+  if (a.job.config.empty()) throw CLI::RequiredError("--config (or use `georeg trajectory evaluate`)");
+  if (a.job.out.empty()) throw CLI::RequiredError("--out");
+  const pipeline::TrajectoryRun run =
+      pipeline::run_trajectory(a.job, [&](double f) {
+        char line[64];
+        std::snprintf(line, sizeof line, "forward filter %3.0f %%", 100.0 * f);
+        a.console.progress(line);
+      });
+  a.console.end_progress();
+  a.console.summary(pipeline::summary_text(a.job, run));
+  for (const std::string& w : run.config.warnings) {
+    if (a.console.quiet()) a.console.warning(w);  // the summary holds them otherwise
+  }
   return 0;
 }
 
@@ -46,7 +53,8 @@ void add_trajectory_command(CLI::App& app, Command& run) {
                                       "EPSG:326zz / 327zz")
       ->default_val("local");
   cmd->add_option("--tests-log", a->job.tests_log, "per-update test log CSV (default: OUT with .tests.csv)");
-  cmd->add_flag("--quiet", a->quiet, "no progress on stderr");
+  a->console.add_flags(*cmd);
+  cmd->footer("Example:\n  georeg trajectory --config examples/comma2k19.yaml --out traj.csv --smooth --frame utm");
   add_trajectory_evaluate_command(*cmd, run);
   CLI::App* evaluate = cmd->get_subcommand("evaluate");
   cmd->callback([&run, a, evaluate]() {

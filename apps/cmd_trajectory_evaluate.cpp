@@ -46,6 +46,7 @@ void add_trajectory_evaluate_command(CLI::App& trajectory_subcommand, Command& r
                   "roll,pitch,yaw [deg]: the reference's body axes in the estimate's (z-y-x), from a calibration")
       ->expected(3)->delimiter(',');
   cmd->add_option("--max-gap", a->max_gap_s, "Longest reference step interpolated across [s]")->capture_default_str();
+  cmd->footer("Example:\n  georeg trajectory evaluate --est traj.csv --ref reference.csv --ref-format comma2k19 --align se3 --out metrics.json");
   cmd->callback([&run, a]() { run = [a]() { return evaluate(*a); }; });
 }
 

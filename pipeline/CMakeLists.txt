@@ -34,4 +34,3 @@ find_package(Ceres REQUIRED)
 target_link_libraries(georeg_pipeline PRIVATE Ceres::ceres)  # georeferencing/boresight_calibration.cpp only
 # The demo runs the shipped example configuration (examples/comma2k19.yaml) from the source tree.
 target_compile_definitions(georeg_pipeline PRIVATE GEOREG_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
-georeg_precompile(georeg_pipeline)

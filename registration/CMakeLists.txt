@@ -38,8 +38,6 @@ add_library(georeg::registration ALIAS georeg_registration)
 target_include_directories(georeg_registration PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(georeg_registration PUBLIC georeg::io georeg::core Eigen3::Eigen PRIVATE nanoflann::nanoflann OpenMP::OpenMP_CXX)
 # The FPFH pair-feature loop vectorises only if sqrt need not set errno (its inputs are >= 0).
-# Its own flag makes the library's precompiled header invalid for it, so it parses its headers.
-set_source_files_properties(coarse/fpfh.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno SKIP_PRECOMPILE_HEADERS ON)
+set_source_files_properties(coarse/fpfh.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 
 add_subdirectory(targets)
-georeg_precompile(georeg_registration)

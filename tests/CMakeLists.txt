@@ -17,8 +17,12 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/support/test_config.h
 
 # One precompiled header for every test file: gtest, Eigen and the standard headers they share.
 # The test targets compile with identical flags (no per-target definitions), so one PCH serves all.
+# The test files themselves compile at -O1: their work is in the libraries (built -O3), and without
+# -ffast-math the optimisation level changes no floating-point result, only the build time.
+set(GEOREG_TEST_COMPILE_OPTIONS -O1)
 add_library(georeg_test_pch OBJECT support/precompiled.cpp)
 target_link_libraries(georeg_test_pch PRIVATE GTest::gtest Eigen3::Eigen)
+target_compile_options(georeg_test_pch PRIVATE ${GEOREG_TEST_COMPILE_OPTIONS})
 target_precompile_headers(georeg_test_pch PRIVATE support/precompiled.hpp)
 
 # georeg_add_test(name SOURCES sources... LIBS libs...) — one GoogleTest executable, registered with
@@ -28,6 +32,7 @@ function(georeg_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests ${GEOREG_TEST_GENERATED})
+  target_compile_options(${name} PRIVATE ${GEOREG_TEST_COMPILE_OPTIONS})
   target_precompile_headers(${name} REUSE_FROM georeg_test_pch)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "GEOREG_DATA=${GEOREG_DATA_DIR}")
 endfunction()

@@ -49,4 +49,3 @@ add_library(georeg::trajectory ALIAS georeg_trajectory)
 target_include_directories(georeg_trajectory PUBLIC ${PROJECT_SOURCE_DIR})
 # GeographicLib is PUBLIC: geodesy's types are built on it, and tests check against it.
 target_link_libraries(georeg_trajectory PUBLIC georeg::io georeg::core Eigen3::Eigen GeographicLib::GeographicLib)
-georeg_precompile(georeg_trajectory)

@@ -57,7 +57,13 @@ std::string expand_env(const std::string& text, const std::string& path) {
       if (end == std::string::npos) throw io::InputError(path, "", "unterminated ${ in '" + text + "'");
       const std::string name = text.substr(i + 2, end - i - 2);
       const char* v = std::getenv(name.c_str());
-      if (!v || !*v) throw io::InputError(path, "", "environment variable " + name + " (used in '" + text + "') is not set");
+      if (!v || !*v) {
+        const std::string hint = name == "GEOREG_DATA"
+                                     ? " (the shared data folder: export GEOREG_DATA=/path/to/shared/data, "
+                                       "or fetch it with scripts/fetch-data.sh)"
+                                     : "";
+        throw io::InputError(path, "", "environment variable " + name + " (used in '" + text + "') is not set" + hint);
+      }
       out += v;
       i = end + 1;
     } else {

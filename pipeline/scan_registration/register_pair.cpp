@@ -305,6 +305,11 @@ std::string summary_text(const RegisterPairJob& job, const RegisterPairOutcome& 
               t.z());
   double total = 0.0;
   for (const auto& stage : r.timing_ms) total += stage.second;
+  if (!r.degenerate && r.covariance.trace() > 0.0) {
+    s += format("  precision (1 sigma): rotation %.3g deg, translation %.3g m\n",
+                std::sqrt(r.covariance.topLeftCorner<3, 3>().trace()) * 180.0 / kPi,
+                std::sqrt(r.covariance.bottomRightCorner<3, 3>().trace()));
+  }
   s += format("  time %.1f ms; wrote %s%s\n", total, job.out.c_str(),
               outcome.aligned_written ? (" and " + job.aligned).c_str() : "");
   for (const std::string& note : r.notes) s += "  note: " + note + "\n";

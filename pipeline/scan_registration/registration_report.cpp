@@ -29,6 +29,8 @@ nlohmann::json registration_json(const registration::RegistrationResult& r,
   j["fitness"] = r.fitness;
   j["inlier_rmse"] = r.inlier_rmse;
   j["num_inliers"] = r.num_inliers;
+  j["plane_rmse"] = r.plane_rmse;
+  j["surface_noise"] = r.surface_noise;
   j["points"] = {{"source", r.num_source_points}, {"target", r.num_target_points}};
   j["final_cost"] = r.final_cost;
   j["information"] = matrix_json(r.information);

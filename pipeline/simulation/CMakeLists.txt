@@ -15,4 +15,3 @@ add_library(georeg_simulation
 add_library(georeg::simulation ALIAS georeg_simulation)
 target_include_directories(georeg_simulation PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(georeg_simulation PUBLIC georeg::trajectory georeg::io georeg::core Eigen3::Eigen)
-georeg_precompile(georeg_simulation)

@@ -244,6 +244,7 @@ QualityFigures record_quality(LevelData& level, const Eigen::Isometry3d& T_local
   result.num_inliers = q.num_inliers;
   result.fitness = q.fitness;
   result.inlier_rmse = q.inlier_rmse;
+  result.plane_rmse = q.plane_rmse;
   result.degeneracy_ratio = q.degeneracy_ratio;
   result.degenerate = q.degeneracy_ratio < opt.degeneracy_threshold;
   return q;
@@ -298,21 +299,30 @@ void record_termination(RegistrationResult& result) {
 /// A pose scores worse than another when its fitness is lower by more than this fraction: near an
 /// optimum the fitness moves by a few tenths of a percent from pose to pose without meaning.
 constexpr double kFitnessLossTolerance = 0.02;
+/// Likewise for the point-to-plane spread, which moves more from pose to pose near an optimum.
+constexpr double kSpreadGainTolerance = 0.10;
 
 /// The finest level's source points and target tree, which judge every pose the run considers:
 /// a coarse level's result (pyramid_levels) and, for the verdict, the start.
 struct FineJudge {
   std::vector<Eigen::Vector3d> source;
   KdTree target;
+  std::vector<Eigen::Vector3d> target_normals;
   double gate;
   int threads;
   double target_extent = 0.0;  ///< RMS distance of the target points from their centroid [m]
+  double target_roughness = 0.0;  ///< surface_roughness of the target [m]
 
   FineJudge(std::vector<Eigen::Vector3d> source_points, const std::vector<Eigen::Vector3d>& target_points,
             const RegistrationOptions& opt)
       : source(std::move(source_points)), target(target_points), gate(opt.max_correspondence_distance),
         threads(opt.threads) {
     if (target_points.empty()) return;
+    target_roughness = surface_roughness(target, opt.num_neighbors);
+    CovarianceOptions cov;
+    cov.num_neighbors = opt.num_neighbors;
+    cov.threads = opt.threads;
+    for (const Eigen::Matrix3d& c : estimate_covariances(target_points, target, cov)) target_normals.push_back(plane_normal(c));
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
     for (const auto& p : target_points) c += p;
     c /= static_cast<double>(target_points.size());
@@ -320,8 +330,18 @@ struct FineJudge {
     for (const auto& p : target_points) sum_sq += (p - c).squaredNorm();
     target_extent = std::sqrt(sum_sq / static_cast<double>(target_points.size()));
   }
-  double fitness(const Eigen::Isometry3d& T_local) const { return inlier_fraction(source, target, T_local, gate, threads); }
+  AlignmentScore score(const Eigen::Isometry3d& T_local) const {
+    return score_alignment(source, target, target_normals, T_local, gate, threads);
+  }
 };
+
+/// Whether `after` scores worse than `before`: a lower fitness or a wider point-to-plane spread
+/// beyond the tolerances (a coarse level that slid the pose along the scene keeps its fitness but
+/// not its residuals).
+bool scores_worse(const AlignmentScore& after, const AlignmentScore& before) {
+  return after.fitness < (1.0 - kFitnessLossTolerance) * before.fitness ||
+         (before.plane_rmse > 0.0 && after.plane_rmse > (1.0 + kSpreadGainTolerance) * before.plane_rmse);
+}
 
 /// The verdict of validity.hpp on the finished result.
 void record_verdict(const QualityFigures& q, const FineJudge& judge, double start_fitness,
@@ -339,6 +359,8 @@ void record_verdict(const QualityFigures& q, const FineJudge& judge, double star
   e.voxel = opt.voxel_size;
   e.ndt_cell = opt.method == Method::NDT ? opt.ndt_resolution : 0.0;
   e.target_extent = judge.target_extent;
+  e.surface_noise = judge.target_roughness;
+  result.surface_noise = judge.target_roughness;
   result.reasons = validity_reasons(e, opt.validity);
   result.valid = result.reasons.empty();
 }
@@ -368,8 +390,8 @@ RegistrationResult register_clouds(const io::PointCloud& source_cloud, const io:
   const FineJudge judge(source_pyramid[0], target_pyramid[0], opt);
   result.num_source_points = source_pyramid[0].size();
   result.num_target_points = target_pyramid[0].size();
-  const double start_fitness = judge.fitness(T_local);
-  double level_start_fitness = start_fitness;
+  const AlignmentScore start = judge.score(T_local);
+  AlignmentScore level_start = start;
   LevelData level;
   LinearSystem final_system;
   int total_iterations = 0;
@@ -396,13 +418,15 @@ RegistrationResult register_clouds(const io::PointCloud& source_cloud, const io:
       break;
     }
     if (l > 0) {
-      const double level_fitness = judge.fitness(T_level);
-      if (level_fitness < (1.0 - kFitnessLossTolerance) * level_start_fitness) {
-        result.notes.push_back(format("pyramid level %d set aside: fitness %.3f at the finest level, %.3f at its start",
-                                      l, level_fitness, level_start_fitness));
+      const AlignmentScore level_score = judge.score(T_level);
+      if (scores_worse(level_score, level_start)) {
+        result.notes.push_back(format("pyramid level %d set aside: at the finest level fitness %.3f and point-to-plane "
+                                      "RMS %.3g m, against %.3f and %.3g m at its start",
+                                      l, level_score.fitness, level_score.plane_rmse, level_start.fitness,
+                                      level_start.plane_rmse));
         continue;
       }
-      level_start_fitness = level_fitness;
+      level_start = level_score;
     }
     T_local = T_level;
   }
@@ -412,7 +436,7 @@ RegistrationResult register_clouds(const io::PointCloud& source_cloud, const io:
   record_precision(final_system, q, opt, result);
   result.T_target_source = shift * T_local * shift.inverse();
   record_termination(result);
-  record_verdict(q, judge, start_fitness, opt, result);
+  record_verdict(q, judge, start.fitness, opt, result);
   timer.lap("evaluate");
   return result;
 }

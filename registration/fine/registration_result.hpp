@@ -41,6 +41,8 @@ struct RegistrationResult {
   std::size_t num_inliers = 0;
   double fitness = 0.0;      ///< inlier fraction of source points
   double inlier_rmse = 0.0;  ///< RMS Euclidean distance of inliers [m]
+  double plane_rmse = 0.0;   ///< RMS point-to-plane residual of (a sample of) the inliers [m]
+  double surface_noise = 0.0;  ///< median roughness of the target's surfaces [m] (surface_roughness, stability.hpp)
   double final_cost = 0.0;   ///< the method's own objective at the solution (sum of rho)
 
   /// Gauss-Newton information matrix J^T W J at the solution, tangent [rotation, translation],

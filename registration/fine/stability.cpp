@@ -5,6 +5,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
 
 namespace georeg::registration {
@@ -17,21 +18,59 @@ Eigen::Vector3d local_normal(const KdTree& tree, std::uint32_t j, int k, std::ve
   if (found < 3) return Eigen::Vector3d::Zero();
   return plane_normal(neighbourhood_covariance(pts, pts[j], idx.data(), found));
 }
+
+/// sqrt of the smallest eigenvalue of point j's raw neighbourhood covariance [m]; -1 without one.
+double local_roughness(const KdTree& tree, std::uint32_t j, int k, std::vector<std::uint32_t>& idx,
+                       std::vector<double>& d2) {
+  const auto& pts = tree.points();
+  const std::size_t found = tree.knn(pts[j], static_cast<std::size_t>(k), idx.data(), d2.data());
+  if (found < 3) return -1.0;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(neighbourhood_covariance(pts, pts[j], idx.data(), found),
+                                                           Eigen::EigenvaluesOnly);
+  return std::sqrt(std::max(0.0, eig.eigenvalues()(0)));
+}
 }  // namespace
 
-double inlier_fraction(const std::vector<Eigen::Vector3d>& source, const KdTree& target, const Eigen::Isometry3d& T,
-                       double max_distance, int threads) {
-  if (source.empty()) return 0.0;
+double surface_roughness(const KdTree& cloud, int num_neighbors, std::size_t sample) {
+  const std::size_t n = cloud.size();
+  if (n < 3) return 0.0;
+  std::vector<std::uint32_t> idx(static_cast<std::size_t>(num_neighbors));
+  std::vector<double> d2(static_cast<std::size_t>(num_neighbors));
+  std::vector<double> roughness;
+  const std::size_t stride = std::max<std::size_t>(1, n / std::max<std::size_t>(sample, 1));
+  for (std::size_t j = 0; j < n; j += stride) {
+    if (const double s = local_roughness(cloud, static_cast<std::uint32_t>(j), num_neighbors, idx, d2); s >= 0.0) {
+      roughness.push_back(s);
+    }
+  }
+  if (roughness.empty()) return 0.0;
+  const auto mid = roughness.begin() + static_cast<std::ptrdiff_t>(roughness.size() / 2);
+  std::nth_element(roughness.begin(), mid, roughness.end());
+  return *mid;
+}
+
+AlignmentScore score_alignment(const std::vector<Eigen::Vector3d>& source, const KdTree& target,
+                               const std::vector<Eigen::Vector3d>& target_normals, const Eigen::Isometry3d& T,
+                               double max_distance, int threads) {
+  AlignmentScore score;
+  if (source.empty()) return score;
   const double max_sq = max_distance * max_distance;
   const long n = static_cast<long>(source.size());
   long hits = 0;
-#pragma omp parallel for schedule(static) reduction(+ : hits) num_threads(threads)
+  double plane_sum_sq = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : hits, plane_sum_sq) num_threads(threads)
   for (long i = 0; i < n; ++i) {
     std::uint32_t j = 0;
     double d2 = 0.0;
-    hits += target.nearest(T * source[static_cast<std::size_t>(i)], j, d2, max_sq) ? 1 : 0;
+    const Eigen::Vector3d p = T * source[static_cast<std::size_t>(i)];
+    if (!target.nearest(p, j, d2, max_sq)) continue;
+    ++hits;
+    const double r = target_normals[j].dot(p - target.points()[j]);
+    plane_sum_sq += r * r;
   }
-  return static_cast<double>(hits) / static_cast<double>(n);
+  score.fitness = static_cast<double>(hits) / static_cast<double>(n);
+  score.plane_rmse = hits > 0 ? std::sqrt(plane_sum_sq / static_cast<double>(hits)) : 0.0;
+  return score;
 }
 
 QualityFigures evaluate_alignment(const std::vector<Eigen::Vector3d>& source, const KdTree& target,

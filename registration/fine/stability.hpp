@@ -27,9 +27,21 @@ struct QualityFigures {
 /// Normals of the matched target points come from `target_covs` (smallest eigenvector) when given,
 /// else from `num_neighbors` neighbours; at most ~2000 evenly strided inliers are used, which is
 /// plenty for the eigenvalue ratio.
-/// Fitness alone (inlier fraction of `source` within `max_distance`), for comparing two poses.
-double inlier_fraction(const std::vector<Eigen::Vector3d>& source, const KdTree& target,
-                       const Eigen::Isometry3d& T_target_source, double max_distance, int threads);
+/// Median roughness of a cloud's surfaces: over an evenly strided sample of at most `sample`
+/// points, the square root of the smallest eigenvalue of each one's raw k-neighbourhood covariance
+/// [m] (a noisy plane's noise sigma; curvature adds to it). It does not depend on any pose.
+double surface_roughness(const KdTree& cloud, int num_neighbors, std::size_t sample = 1000);
+
+/// Two figures of a pose, for comparing poses on the same points: the inlier fraction of `source`
+/// within `max_distance` and the RMS point-to-plane residual of those inliers against
+/// `target_normals` (one unit normal per target point) [m].
+struct AlignmentScore {
+  double fitness = 0.0;
+  double plane_rmse = 0.0;
+};
+AlignmentScore score_alignment(const std::vector<Eigen::Vector3d>& source, const KdTree& target,
+                               const std::vector<Eigen::Vector3d>& target_normals,
+                               const Eigen::Isometry3d& T_target_source, double max_distance, int threads);
 
 QualityFigures evaluate_alignment(const std::vector<Eigen::Vector3d>& source, const KdTree& target,
                                   const Eigen::Isometry3d& T_target_source, double max_distance,

@@ -9,6 +9,10 @@ namespace georeg::registration {
 
 namespace {
 
+/// How far above sqrt(2) sigma an aligned pair's residuals may lie: the two scans' own roughness
+/// differs from the target's median, and sampling adds to it (3DMatch: 1.48 sigma).
+constexpr double kNoiseMargin = 1.5;
+
 void overlap_reasons(const ValidityEvidence& e, const ValidityOptions& o, std::vector<std::string>& out) {
   if (e.no_overlap) {
     out.push_back("no overlap: fewer than 6 correspondences within the gate at the final pose");
@@ -27,10 +31,12 @@ void overlap_reasons(const ValidityEvidence& e, const ValidityOptions& o, std::v
 void spread_reasons(const ValidityEvidence& e, const ValidityOptions& o, std::vector<std::string>& out) {
   if (e.num_inliers == 0 || !(e.gate > 0.0)) return;
   const double plane = e.plane_rmse / e.gate;
-  if (plane > o.max_plane_spread) {
+  const double noise_bound = kNoiseMargin * std::sqrt(2.0) * e.surface_noise;
+  if (plane > o.max_plane_spread && e.plane_rmse > noise_bound) {
     out.push_back(format("not aligned: point-to-plane residuals spread over the gate (RMS %.3g m = %.2f of the %.3g m "
-                         "gate, above %.2f; unrelated surfaces give about 0.33)",
-                         e.plane_rmse, plane, e.gate, o.max_plane_spread));
+                         "gate, above %.2f and above the %.3g m the surfaces' roughness explains; unrelated surfaces "
+                         "give about 0.33)",
+                         e.plane_rmse, plane, e.gate, o.max_plane_spread, noise_bound));
   }
 }
 

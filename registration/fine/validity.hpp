@@ -7,7 +7,10 @@
 //   - spread: for aligned surfaces the point-to-plane residuals stay near the noise, while for
 //     unrelated surfaces a point's nearest neighbour within the gate g lies at a distance spread
 //     over [0, g] in a random direction, which gives an RMS point-to-plane residual of about
-//     g / 3 (E[d^2] = g^2 / 3, E[cos^2] = 1 / 3). The distances themselves are no test: on a
+//     g / 3 (E[d^2] = g^2 / 3, E[cos^2] = 1 / 3). Aligned, two scans of a surface of roughness
+//     sigma differ by about sqrt(2) sigma normal to it: with a gate tight against the noise that
+//     bound (with a margin of 1.5), not the gate's, is the one to exceed — and below about 8
+//     sigmas of gate the spread cannot tell a wrong pose from a right one at all. The distances themselves are no test: on a
 //     LiDAR's sparse rings they fill a tight gate even when the pose is right;
 //   - geometry: a degenerate constraint matrix (stability.hpp);
 //   - progress: a result that fits worse than its start moved away from the answer;
@@ -39,6 +42,7 @@ struct ValidityEvidence {
   std::size_t num_inliers = 0;
   double inlier_rmse = 0.0;
   double plane_rmse = 0.0;
+  double surface_noise = 0.0;       ///< the target's roughness (stability.hpp surface_roughness)
   double start_fitness = 0.0;       ///< fitness of the initial pose, same gate (a loss beyond 2 % fails)
   double gate = 0.0;                ///< final correspondence gate
   double voxel = 0.0;               ///< 0: not downsampled

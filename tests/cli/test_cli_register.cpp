@@ -145,7 +145,8 @@ TEST_F(Cli, RegisterBadInitMatricesFailNamingTheFileAndTheFault) {
 TEST_F(Cli, RegisterBadOptionValueOrMissingRequiredOptionFailsNamingIt) {
   CliRun r = run("register --source " + data_path(kHdl + "source.ply") + " --target " + data_path(kHdl + "target.ply") +
               " --max-corr -1 --out " + path("result.json"));
-  expect_error(r, {"max_correspondence_distance"});
+  expect_error(r, {"--max-corr", "must be > 0"});  // the flag the user typed, not the field behind it
+  EXPECT_EQ(r.exit_code, 2);
   r = run("register --source " + data_path(kHdl + "source.ply") + " --out " + path("result.json"));
   expect_error(r, {"--target"});
   r = run("register --source " + data_path(kHdl + "source.ply") + " --target " + data_path(kHdl + "target.ply") +

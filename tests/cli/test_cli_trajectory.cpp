@@ -113,7 +113,7 @@ TEST_F(Cli, TrajectoryEvaluateBadInputFailsNamingTheFileLineOrOption) {
 
 TEST_F(Cli, TrajectoryFromTheComma2k19ConfigThenEvaluate) {
   const std::string config = std::string(GEOREG_SOURCE_DIR) + "/examples/comma2k19.yaml";
-  const CliRun r = run("trajectory --config " + config + " --out " + path("traj.csv") + " --smooth --quiet");
+  const CliRun r = run("trajectory --config " + config + " --out " + path("traj.csv") + " --smooth");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("gnss_position"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("latency"), std::string::npos) << r.out;
@@ -143,7 +143,7 @@ TEST_F(Cli, TrajectoryFromTheComma2k19ConfigThenEvaluate) {
 TEST_F(Cli, TrajectoryVarianceComponentsWritePerWindowAndPooledFactors) {
   const std::string config = std::string(GEOREG_SOURCE_DIR) + "/examples/comma2k19.yaml";
   const CliRun r = run("trajectory --config " + config + " --out " + path("vce.csv") +
-                       " --quiet --set 'tests.variance_components={window_s: 20}'");
+                       " --set 'tests.variance_components={window_s: 20}'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* group : {"variance factor gnss_position", "variance factor odometer_speed", "variance factor non_holonomic"})
     EXPECT_NE(r.out.find(group), std::string::npos) << r.out;
@@ -206,7 +206,7 @@ TEST_F(Cli, TrajectoryBadConfigurationNamesTheKey) {
 TEST_F(Cli, TrajectoryPlanarModelsFromTheSameConfigAreWithinOneMetre) {
   const std::string config = std::string(GEOREG_SOURCE_DIR) + "/examples/comma2k19.yaml";
   for (const char* model : {"planar-straight", "planar-circle", "planar-kinematic"}) {
-    const CliRun r = run("trajectory --config " + config + " --model " + model + " --out " + path("p.tum") + " --quiet");
+    const CliRun r = run("trajectory --config " + config + " --model " + model + " --out " + path("p.tum"));
     ASSERT_EQ(r.exit_code, 0) << model << ": " << r.err;
     EXPECT_NE(r.out.find(model), std::string::npos) << r.out;
     const CliRun e = run("trajectory evaluate --est " + path("p.tum") + " --ref " + data_path(kComma + "reference_pose.csv") +

@@ -15,10 +15,12 @@
 #include "registration/coarse/coarse_registration.hpp"
 #include "pipeline/simulation/random_pose.hpp"
 #include "registration/search/kdtree.hpp"
+#include "support/bunny_scans.hpp"
 #include "support/data.hpp"
 #include "support/long_tests.hpp"
 #include "support/median.hpp"
 #include "support/pose_error.hpp"
+#include "support/verdict_tally.hpp"
 
 #include <gtest/gtest.h>
 
@@ -41,46 +43,8 @@ namespace {
 
 using test::long_tests;
 
-struct Scan {
-  std::string name;
-  io::PointCloud cloud;
-  Eigen::Isometry3d T_world_scan;
-};
-
-/// bun.conf lines `bmesh <file> tx ty tz qx qy qz qw`. The data folder's README found (by testing
-/// every convention) that p_world = R(q)^T p_scan + t is the one that makes the scans overlap,
-/// R(q) the Hamilton rotation matrix of the unit quaternion.
-std::vector<Scan> load_bunny() {
-  const std::string dir = test::data_path("pointclouds/stanford_bunny_scans/");
-  std::ifstream conf(dir + "bun.conf");
-  if (!conf) throw std::runtime_error("cannot open " + dir + "bun.conf");
-  std::vector<Scan> scans;
-  std::string line;
-  while (std::getline(conf, line)) {
-    std::istringstream in(line);
-    std::string tag, file;
-    double tx, ty, tz, qx, qy, qz, qw;
-    if (!(in >> tag) || tag != "bmesh") continue;
-    if (!(in >> file >> tx >> ty >> tz >> qx >> qy >> qz >> qw)) throw std::runtime_error("bad bun.conf line: " + line);
-    Scan s;
-    s.name = file.substr(0, file.rfind('.'));
-    s.cloud = io::read_point_cloud(dir + file);
-    s.T_world_scan = Eigen::Isometry3d::Identity();
-    s.T_world_scan.linear() = Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix().transpose();
-    s.T_world_scan.translation() = Eigen::Vector3d(tx, ty, tz);
-    scans.push_back(std::move(s));
-  }
-  return scans;
-}
-
-/// Fraction of `a`'s points that, moved by T_b_a, have a point of `b_tree` within `radius`.
-double covered_fraction(const io::PointCloud& a, const Eigen::Isometry3d& T_b_a, const KdTree& b_tree, double radius) {
-  std::size_t hit = 0;
-  std::uint32_t idx;
-  double sq;
-  for (const Eigen::Vector3d& p : a.points) hit += b_tree.nearest(T_b_a * p, idx, sq, radius * radius);
-  return a.points.empty() ? 0.0 : static_cast<double>(hit) / a.points.size();
-}
+using Scan = test::BunnyScan;
+using test::load_bunny;
 
 // Normals must face the same physical side in every scan (fpfh.hpp). The scans are height fields
 // over x, y on their 400 x 512 range grid, seen along z; we put the viewpoint 1 m up +z in each
@@ -113,22 +77,7 @@ TEST(StanfordBunny, EveryOverlappingPairFromRandomStarts) {
   const std::vector<Scan> scans = load_bunny();
   ASSERT_EQ(scans.size(), 10u);
 
-  struct PairRef {
-    std::size_t s, t;  // source, target scan
-    double overlap;
-  };
-  std::vector<KdTree> trees;
-  trees.reserve(scans.size());
-  for (const Scan& s : scans) trees.emplace_back(s.cloud.points);
-  std::vector<PairRef> pairs;
-  for (std::size_t i = 0; i < scans.size(); ++i) {
-    for (std::size_t j = i + 1; j < scans.size(); ++j) {
-      const Eigen::Isometry3d T_j_i = scans[j].T_world_scan.inverse() * scans[i].T_world_scan;
-      const double ov = std::min(covered_fraction(scans[i].cloud, T_j_i, trees[j], 0.001),
-                                 covered_fraction(scans[j].cloud, T_j_i.inverse(), trees[i], 0.001));
-      if (ov >= 0.30) pairs.push_back({i, j, ov});
-    }
-  }
+  const std::vector<test::BunnyPair> pairs = test::overlapping_pairs(scans, 0.30);
   ASSERT_FALSE(pairs.empty());
 
   const int starts = long_tests() ? 5 : 1;
@@ -136,10 +85,11 @@ TEST(StanfordBunny, EveryOverlappingPairFromRandomStarts) {
   const RegistrationOptions fine = bunny_fine_options();
   std::mt19937 rng(45);
   int runs = 0, ok = 0, coarse_valid = 0;
+  test::VerdictTally verdicts;
   std::vector<double> coarse_ms, total_ms;
-  for (const PairRef& pr : pairs) {
-    const Scan& src = scans[pr.s];
-    const Scan& tgt = scans[pr.t];
+  for (const test::BunnyPair& pr : pairs) {
+    const Scan& src = scans[pr.source];
+    const Scan& tgt = scans[pr.target];
     const Eigen::Isometry3d T_ref = tgt.T_world_scan.inverse() * src.T_world_scan;
     for (int k = 0; k < starts; ++k, ++runs) {
       const Eigen::Isometry3d P = random_rigid_so3(rng, 0.5);
@@ -158,6 +108,7 @@ TEST(StanfordBunny, EveryOverlappingPairFromRandomStarts) {
       const test::PoseError e = test::pose_error(r.fine.T_target_source * P, T_ref);
       const bool good = r.coarse.valid && e.rotation_deg < 2.0 && e.translation_m < 0.002;
       ok += good;
+      verdicts.add(e.rotation_deg < 2.0 && e.translation_m < 0.002, r.coarse.valid && r.fine.valid);
       std::printf("  %-8s -> %-8s overlap %.2f: coarse %s %6.2f deg %6.1f mm (%zu inliers), fine %6.3f deg %5.2f mm %s\n",
                   src.name.c_str(), tgt.name.c_str(), pr.overlap, r.coarse.valid ? "valid" : "INVALID",
                   ec.rotation_deg, 1e3 * ec.translation_m, r.coarse.inliers.size(), e.rotation_deg,
@@ -172,5 +123,7 @@ TEST(StanfordBunny, EveryOverlappingPairFromRandomStarts) {
   std::printf("bunny: %zu pairs with overlap >= 0.30, %d/%d runs within 2 deg / 2 mm, coarse valid %d, "
               "median coarse %.1f ms, coarse + fine %.1f ms\n",
               pairs.size(), ok, runs, coarse_valid, test::median(coarse_ms), test::median(total_ms));
+  verdicts.record("bunny");
   EXPECT_GE(10 * ok, 9 * runs);
+  verdicts.expect_trustworthy();
 }

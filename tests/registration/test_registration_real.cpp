@@ -7,6 +7,7 @@
 #include "real_pairs.hpp"
 #include "support/data.hpp"
 #include "support/pose_error.hpp"
+#include "support/verdict_tally.hpp"
 
 #include <gtest/gtest.h>
 
@@ -51,6 +52,7 @@ void expect_all_starts_within(const io::PointCloud& source, const io::PointCloud
     const RegistrationResult r = register_clouds(source, target, init, opt);
     const test::PoseError e = test::pose_error(r.T_target_source, T_ref);
     EXPECT_TRUE(r.converged) << r.message;
+    EXPECT_TRUE(r.valid) << "start " << k << ": " << (r.reasons.empty() ? "" : r.reasons.front());
     EXPECT_LT(e.rotation_deg, rot_tol_deg) << "start " << k;
     EXPECT_LT(e.translation_m, trans_tol_m) << "start " << k;
     worst = {std::max(worst.rotation_deg, e.rotation_deg), std::max(worst.translation_m, e.translation_m)};
@@ -71,6 +73,7 @@ TEST_P(Hdl32FromIdentity, EndsWithin1DegAnd5cmOfReference) {
   RecordProperty("rotation_error_deg", std::to_string(e.rotation_deg));
   RecordProperty("translation_error_m", std::to_string(e.translation_m));
   EXPECT_TRUE(r.converged) << r.message;
+  EXPECT_TRUE(r.valid) << (r.reasons.empty() ? "" : r.reasons.front());
   EXPECT_FALSE(r.degenerate);
   EXPECT_LT(e.rotation_deg, 1.0) << to_string(GetParam());
   EXPECT_LT(e.translation_m, 0.05) << to_string(GetParam());
@@ -91,22 +94,28 @@ TEST(Hdl32, GicpFromHundredSeededStartsWithin1mAnd15Deg) {
   std::mt19937 rng(20261214);
   int ok = 0;
   const int runs = 100;
+  test::VerdictTally verdicts;
   for (int k = 0; k < runs; ++k) {
     const Eigen::Isometry3d init = p.T_target_source * test::random_perturbation(rng, 15.0, 1.0);
     const RegistrationResult r = register_clouds(p.source, p.target, init, lidar_options(Method::GICP));
     const test::PoseError e = test::pose_error(r.T_target_source, p.T_target_source);
-    if (e.rotation_deg < 1.0 && e.translation_m < 0.05) ++ok;
+    const bool within = e.rotation_deg < 1.0 && e.translation_m < 0.05;
+    ok += within;
+    verdicts.add(within, r.valid);
   }
   RecordProperty("success_rate", std::to_string(ok) + "/" + std::to_string(runs));
+  verdicts.record("gicp");
   EXPECT_GE(ok, 95);
+  verdicts.expect_trustworthy();
 }
 
 TEST(Hdl32, PyramidConvergesFromFarStartsWhereSingleLevelFails) {
-  // PCL and small_gicp GICP succeed in <= 25 % of starts within +-5 m / +-30 deg (issue figures).
+  // PCL and small_gicp GICP succeed in <= 25 % of starts within +-5 m / +-30 deg (bench/).
   const Pair& p = hdl32();
   std::mt19937 rng(7);
   int ok_pyramid = 0, ok_single = 0;
   const int runs = 40;
+  test::VerdictTally verdicts;
   for (int k = 0; k < runs; ++k) {
     const Eigen::Isometry3d init = p.T_target_source * test::random_perturbation(rng, 30.0, 5.0);
     RegistrationOptions opt = lidar_options(Method::GICP);
@@ -115,13 +124,19 @@ TEST(Hdl32, PyramidConvergesFromFarStartsWhereSingleLevelFails) {
     const RegistrationResult single = register_clouds(p.source, p.target, init, opt);
     const test::PoseError ep = test::pose_error(pyramid.T_target_source, p.T_target_source);
     const test::PoseError es = test::pose_error(single.T_target_source, p.T_target_source);
-    ok_pyramid += ep.rotation_deg < 1.0 && ep.translation_m < 0.05;
-    ok_single += es.rotation_deg < 1.0 && es.translation_m < 0.05;
+    const bool pyramid_within = ep.rotation_deg < 1.0 && ep.translation_m < 0.05;
+    const bool single_within = es.rotation_deg < 1.0 && es.translation_m < 0.05;
+    ok_pyramid += pyramid_within;
+    ok_single += single_within;
+    verdicts.add(pyramid_within, pyramid.valid);
+    verdicts.add(single_within, single.valid);
   }
   RecordProperty("pyramid_success", std::to_string(ok_pyramid) + "/" + std::to_string(runs));
   RecordProperty("single_level_success", std::to_string(ok_single) + "/" + std::to_string(runs));
+  verdicts.record("far_starts");
   EXPECT_GE(ok_pyramid, 38);
   EXPECT_GT(ok_pyramid, ok_single);
+  verdicts.expect_trustworthy();
 }
 
 TEST(Hdl32, UtmScaleCoordinatesGiveTheSameRelativeTransform) {
