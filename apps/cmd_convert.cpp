@@ -77,6 +77,7 @@ int run_convert(const ConvertArgs& a) {
   const io::CloudFormat from = io::format_from_extension(a.in), to = io::format_from_extension(a.out);
   if (from == io::CloudFormat::Las && to == io::CloudFormat::Las) return copy_las(a);
   const io::PointCloud cloud = io::read_point_cloud(a.in, from);
+  for (const std::string& w : cloud.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   io::WriteOptions w;
   w.binary = !a.ascii;
   w.precision = a.precision == "float32"   ? io::CoordinatePrecision::Float32

@@ -108,6 +108,7 @@ int run_register(RegisterArgs& a) {
     std::cerr << "error: coarse registration failed: " << outcome.coarse_report << "\n";
     return 3;
   }
+  for (const std::string& w : outcome.input_warnings) a.console.warning(w);
   a.console.summary(pipeline::summary_text(a.job, outcome));
   if (!outcome.valid) {
     std::string why;

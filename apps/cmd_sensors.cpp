@@ -3,12 +3,14 @@
 
 #include "apps/commands.hpp"
 
+#include "io/stdin_file.hpp"
 #include "pipeline/navigation/sensor_calibration.hpp"
 #include "pipeline/navigation/sensor_logs.hpp"
 
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -16,17 +18,27 @@ namespace georeg::apps {
 
 namespace {
 
+/// "-" is standard input, which needs --format (a stream has no extension).
+std::optional<io::StdinFile> stdin_if_dash(const std::string& path, const std::string& format) {
+  if (path != "-") return std::nullopt;
+  if (format.empty()) throw std::invalid_argument("--format: needed to read standard input ('-')");
+  return std::make_optional<io::StdinFile>();
+}
+
 int inspect(const std::vector<std::string>& files, const std::string& format, const std::string& map) {
   // One file at a time: the reports of the files before a bad one are printed before its error.
   for (const std::string& path : files) {
-    std::fputs(pipeline::sensor_log_report_text(pipeline::inspect_sensor_log(path, format, map)).c_str(), stdout);
+    const auto in = stdin_if_dash(path, map.empty() ? format : "csv");
+    const std::string file = in ? in->path() : path;
+    std::fputs(pipeline::sensor_log_report_text(pipeline::inspect_sensor_log(file, format, map)).c_str(), stdout);
   }
   return 0;
 }
 
 int convert(const std::string& input, const std::string& out, const std::string& format, int gps_week) {
-  const pipeline::GnssConversion r =
-      pipeline::convert_gnss_log(input, out, format, gps_week >= 0 ? std::optional<int>(gps_week) : std::nullopt);
+  const auto in = stdin_if_dash(input, format);
+  const pipeline::GnssConversion r = pipeline::convert_gnss_log(
+      in ? in->path() : input, out, format, gps_week >= 0 ? std::optional<int>(gps_week) : std::nullopt);
   std::printf("georeg sensors convert: %zu fixes from %s to %s\n", r.fixes, input.c_str(), out.c_str());
   if (r.malformed_skipped > 0) {
     std::printf("  %zu malformed sentences skipped (georeg sensors inspect lists them)\n", r.malformed_skipped);
@@ -54,7 +66,7 @@ void add_sensors_command(CLI::App& app, Command& run) {
   auto inspect_format = std::make_shared<std::string>();
   auto inspect_map = std::make_shared<std::string>();
   CLI::App* ins = cmd->add_subcommand("inspect", "Per file: rate, span, gaps, bad records, units");
-  ins->add_option("files", *inspect_files, "Log files")->required();
+  ins->add_option("files", *inspect_files, "Log files ('-': standard input, with --format or --map)")->required();
   ins->add_option("--format", *inspect_format, "nmea | csv | kfgins | obgins (default: by extension, .csv = fixes CSV)");
   ins->add_option("--map", *inspect_map, "Column map (YAML) of an IMU / odometer CSV: report its streams");
   ins->footer("Example:\n  georeg sensors inspect drive.nmea   # or: georeg sensors inspect imu.csv --map imu_map.yaml");
@@ -65,7 +77,7 @@ void add_sensors_command(CLI::App& app, Command& run) {
   auto in = std::make_shared<std::string>(), out = std::make_shared<std::string>(), format = std::make_shared<std::string>();
   auto week = std::make_shared<int>(-1);
   CLI::App* conv = cmd->add_subcommand("convert", "GNSS fixes to CSV: t_unix_s,lat_deg,lon_deg,alt_msl_m,alt_hae_m,quality,num_sats,hdop");
-  conv->add_option("input", *in, "NMEA log or fixes CSV")->required();
+  conv->add_option("input", *in, "NMEA log or fixes CSV ('-': standard input, with --format)")->required();
   conv->add_option("--out", *out, "Fixes CSV to write")->required();
   conv->add_option("--format", *format, "nmea | csv | kfgins | obgins (default: by extension)");
   conv->add_option("--week", *week, "GPS week of kfgins / obgins seconds of week (else no date: t_unix_s empty)");

@@ -4,6 +4,7 @@ add_library(georeg_io
   atomic_file.cpp
   point_cloud_io.cpp
   scan_files.cpp
+  stdin_file.cpp
   matrix_text.cpp
   npy.cpp
   binary_field.cpp

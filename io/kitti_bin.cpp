@@ -5,6 +5,8 @@
 #include "io/error.hpp"
 #include "io/file_buffer.hpp"
 
+#include <algorithm>
+
 namespace georeg::io {
 
 namespace {
@@ -33,6 +35,9 @@ PointCloud read_kitti_bin_bytes(std::string_view bytes, const std::string& name)
   PointCloud cloud;
   allocate_fields(cloud, n, {FieldTarget::X, FieldTarget::Y, FieldTarget::Z, FieldTarget::Intensity});
   decode_records(bytes.data(), kRecordBytes, n, kitti_layout(), Endian::Little, cloud);
+  if (n > 0 && std::none_of(cloud.points.begin(), cloud.points.end(), [](const Eigen::Vector3d& p) { return p.allFinite(); })) {
+    cloud.warnings.push_back(name + ": all " + std::to_string(n) + " points have a NaN or infinite coordinate");
+  }
   return cloud;
 }
 

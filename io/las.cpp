@@ -440,6 +440,7 @@ namespace {
 PointCloud read_cloud(LasReader& reader) {
   const LasHeader& h = reader.header();
   PointCloud cloud;
+  cloud.warnings = h.warnings;
   const std::size_t n = static_cast<std::size_t>(h.point_count);
   // Whole-file capacity up front (the count was checked against the file size): growing by
   // doubling would copy and re-fault every vector several times.

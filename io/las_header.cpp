@@ -186,6 +186,20 @@ void set_point_format(LasHeader& h, std::uint8_t raw_format, const std::string& 
   }
 }
 
+/// A negative scale mirrors the axis; a denormal one cannot encode a coordinate (every integer
+/// maps to ~0). Both parse, and both are named.
+void warn_about_scales(LasHeader& h, const std::string& name) {
+  const char* axis[3] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a) {
+    if (h.scale[a] < 0.0) {
+      h.warnings.push_back(name + ": " + axis[a] + " scale factor " + num(h.scale[a]) + " is negative: the axis is mirrored");
+    } else if (std::fpclassify(h.scale[a]) == FP_SUBNORMAL) {
+      h.warnings.push_back(name + ": " + axis[a] + " scale factor " + num(h.scale[a]) +
+                           " is denormal: coordinates collapse to zero");
+    }
+  }
+}
+
 void check_scales_and_offsets(const LasHeader& h, const std::string& name) {
   const char* axis[3] = {"x", "y", "z"};
   for (int a = 0; a < 3; ++a) {
@@ -228,6 +242,7 @@ LasHeader parse_las_header(std::string_view b, std::uint64_t file_size, const st
   check_header_extent(h, b.size(), file_size, name);
   set_point_format(h, raw_format, name);
   check_scales_and_offsets(h, name);
+  warn_about_scales(h, name);
   read_point_counts(h, b);
   return h;
 }

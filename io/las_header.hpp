@@ -66,6 +66,8 @@ struct LasHeader {
   std::array<std::uint64_t, 15> points_by_return{};  ///< likewise (legacy: first 5 used)
 
   std::vector<LasVlr> vlrs;
+  /// Header fields accepted but suspect (a negative or denormal scale factor), one line each.
+  std::vector<std::string> warnings;
   std::vector<LasVlr> evlrs;  ///< 1.4 EVLRs; in 1.3 the waveform data packet record, if any
 
   bool at_least(int minor) const { return version_major > 1 || version_minor >= minor; }

@@ -382,6 +382,21 @@ void skip_binary_element(const PlyElement& e, ByteCursor& cur) {
   }
 }
 
+/// The elements after the vertices (faces) are not read, but with them the header must account for
+/// every byte: bytes left over mean its types do not describe the data. Named, not fatal.
+void warn_about_unread_bytes(const std::string& path, const PlyHeader& h, ByteCursor& cur, PointCloud& cloud) {
+  try {
+    for (std::size_t k = h.vertex + 1; k < h.elements.size(); ++k) skip_binary_element(h.elements[k], cur);
+  } catch (const InputError& e) {
+    cloud.warnings.push_back(path + ": the elements after the vertices do not fit the file (" + e.what() + ")");
+    return;
+  }
+  if (cur.remaining() > 0) {
+    cloud.warnings.push_back(path + ": " + std::to_string(cur.remaining()) +
+                             " bytes after the last element are not described by the header's types");
+  }
+}
+
 void read_binary(const std::string& path, std::string_view bytes, const PlyHeader& h, PointCloud& cloud) {
   const Endian endian = h.format == PlyFormat::BinaryBig ? Endian::Big : Endian::Little;
   ByteCursor cur(path, bytes, h.data_offset, endian);
@@ -408,6 +423,8 @@ void read_binary(const std::string& path, std::string_view bytes, const PlyHeade
   allocate_fields(cloud, n, targets_of(v));
   if (!v.has_list()) {
     decode_records(cur.here(), stride, n, layout, endian, cloud);
+    cur.skip(n, stride, Where{&v, 0, nullptr});
+    warn_about_unread_bytes(path, h, cur, cloud);
     return;
   }
   // Rare: lists inside vertices. Copy each record's scalars into a compact buffer, then decode it.
@@ -427,6 +444,7 @@ void read_binary(const std::string& path, std::string_view bytes, const PlyHeade
     }
   }
   decode_records(compact.data(), stride, n, layout, endian, cloud);
+  warn_about_unread_bytes(path, h, cur, cloud);
 }
 
 constexpr const char* kPlyExpected = "a PLY header";

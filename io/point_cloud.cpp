@@ -48,6 +48,7 @@ PointCloud PointCloud::select(const std::vector<std::size_t>& indices) const {
   select_attribute(rgb, out.rgb, indices);
   select_attribute(normals, out.normals, indices);
   out.sensor_pose = sensor_pose;
+  out.warnings = warnings;
   return out;
 }
 

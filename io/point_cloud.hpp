@@ -27,6 +27,9 @@ struct PointCloud {
   /// The scanner's pose in the cloud's frame, when the file states one (a PCD VIEWPOINT other than
   /// the default identity, an E57 scan pose): where the normals face and the rays came from.
   std::optional<Eigen::Isometry3d> sensor_pose;
+  /// What the reader accepted but found suspect, one line each naming the file and the field (a
+  /// negative LAS scale, a frame of NaN points, bytes after the last PLY element); empty when clean.
+  std::vector<std::string> warnings;
 
   std::size_t size() const { return points.size(); }
   bool empty() const { return points.empty(); }

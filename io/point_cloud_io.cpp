@@ -13,11 +13,19 @@
 
 namespace georeg::io {
 
-CloudFormat format_from_extension(const std::string& path) {
+namespace {
+/// ".las" of "Scan.LAS"; empty without an extension.
+std::string lower_extension(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
   const std::size_t dot = path.find_last_of('.');
   std::string ext = (dot == std::string::npos || (slash != std::string::npos && dot < slash)) ? "" : path.substr(dot);
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+}  // namespace
+
+CloudFormat format_from_extension(const std::string& path) {
+  const std::string ext = lower_extension(path);
   if (ext == ".pcd") return CloudFormat::Pcd;
   if (ext == ".ply") return CloudFormat::Ply;
   if (ext == ".bin") return CloudFormat::KittiBin;
@@ -46,6 +54,9 @@ PointCloud read_point_cloud(const std::string& path, CloudFormat format) {
 
 void write_point_cloud(const std::string& path, const PointCloud& cloud, const WriteOptions& options,
                        CloudFormat format) {
+  if (format == CloudFormat::Auto && lower_extension(path) == ".laz") {
+    throw InputError(path, "", "writing LAZ is not supported yet; write .las and compress it (laszip, pdal translate)");
+  }
   if (format == CloudFormat::Auto) format = format_from_extension(path);
   switch (format) {
     case CloudFormat::Pcd: return write_pcd(path, cloud, options);

@@ -138,6 +138,7 @@ LasInfo read_las_info(const std::string& path) {
   info.points = scan_las_points(reader);
   info.header = reader.header();
   const io::LasHeader& h = info.header;
+  info.warnings.insert(info.warnings.end(), h.warnings.begin(), h.warnings.end());
   check_utf8("system_identifier", h.system_identifier, info.warnings);
   check_utf8("generating_software", h.generating_software, info.warnings);
   check_vlr_texts("vlrs", h.vlrs, info.warnings);

@@ -214,6 +214,7 @@ void record_verdict(const RegisterPairJob& job, RegisterPairOutcome& out) {
   out.json["valid"] = out.valid;
   out.json["reasons"] = out.reasons;
   out.json["input_points"] = {{"source", out.source_points}, {"target", out.target_points}};
+  out.json["input_warnings"] = out.input_warnings;
   out.json["scale"] = scale_json(out.scale);
   if (job.coarse == CoarseStage::Features && out.json.contains("coarse")) {
     // The whole run's time: the fine stages plus the coarse one.
@@ -257,6 +258,8 @@ RegisterPairOutcome register_pair(const RegisterPairJob& given) {
   RegisterPairOutcome out;
   out.source_points = source.size();
   out.target_points = target.size();
+  out.input_warnings = source.warnings;
+  out.input_warnings.insert(out.input_warnings.end(), target.warnings.begin(), target.warnings.end());
   RegisterPairJob job = given;
   out.scale = resolve_scale(job.scale, source);
   apply_scale(out.scale, job.fine, job.features);

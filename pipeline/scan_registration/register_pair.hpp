@@ -95,6 +95,7 @@ struct RegisterPairOutcome {
   std::string normal_orientation;   ///< how the coarse stage's normals were oriented (empty without it)
   ResolvedScale scale;
   std::size_t source_points = 0, target_points = 0;  ///< as read
+  std::vector<std::string> input_warnings;  ///< what the readers found suspect in the two clouds
   registration::RegistrationResult fine;  ///< the fine result (not run when coarse_failed)
   nlohmann::json json;              ///< what result.json holds
   bool aligned_written = false;

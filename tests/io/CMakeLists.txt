@@ -13,4 +13,5 @@ georeg_add_test(test_io
     test_gnss_fix_csv.cpp
     test_gins_gnss.cpp
     test_sensor_csv.cpp
+    test_suspect_input.cpp
   LIBS georeg::io nlohmann_json::nlohmann_json)
