@@ -9,6 +9,7 @@
 #include "registration/coarse/coarse_registration.hpp"
 #include "registration/fine/registration.hpp"
 #include "real_pairs.hpp"
+#include "support/verdict_tally.hpp"
 #include "support/data.hpp"
 #include "support/long_tests.hpp"
 #include "support/median.hpp"
@@ -56,6 +57,7 @@ RegistrationOptions tdm_fine_options() {
 struct Trials {
   int runs = 0, coarse_valid = 0, coarse_ok = 0, ok = 0;
   std::vector<double> coarse_ms, fine_ms;
+  test::VerdictTally verdicts;
 };
 
 /// Moves the source by P (and its viewpoint with it), runs coarse then fine, and counts the runs
@@ -83,11 +85,15 @@ Trials run_trials(const Pair& p, int runs, unsigned seed, const Perturb& perturb
     const test::PoseError ec = test::pose_error(c.T_target_source * P, p.T_target_source);
     t.coarse_valid += c.valid;
     t.coarse_ok += c.valid && ec.rotation_deg < coarse_deg && ec.translation_m < coarse_m;
-    if (!c.valid) continue;  // a failed coarse stage is a failed run, never an identity start
+    if (!c.valid) {  // a failed coarse stage is a failed run, never an identity start
+      t.verdicts.add(false, false);
+      continue;
+    }
     t.fine_ms.push_back(total_ms - c.time_ms);
     const test::PoseError e = test::pose_error(r.T_target_source * P, p.T_target_source);
     const bool ok = e.rotation_deg < deg && e.translation_m < m;
     t.ok += ok;
+    t.verdicts.add(ok, r.valid);
     if (!ok) {
       std::printf("  run %d: coarse %.2f deg / %.3f m (%zu inliers), fine %.2f deg / %.3f m (%s)\n", k,
                   ec.rotation_deg, ec.translation_m, c.inliers.size(), e.rotation_deg, e.translation_m, r.message.c_str());
@@ -102,6 +108,7 @@ void record(const std::string& prefix, const Trials& t) {
   ::testing::Test::RecordProperty(prefix + "_coarse_within_basin", std::to_string(t.coarse_ok) + "/" + std::to_string(t.runs));
   ::testing::Test::RecordProperty(prefix + "_median_coarse_ms", std::to_string(test::median(t.coarse_ms)));
   ::testing::Test::RecordProperty(prefix + "_median_fine_ms", std::to_string(test::median(t.fine_ms)));
+  t.verdicts.record(prefix);
   std::printf("%s: %d/%d within tolerance, coarse valid %d, coarse in basin %d, median coarse %.1f ms, fine %.1f ms\n",
               prefix.c_str(), t.ok, t.runs, t.coarse_valid, t.coarse_ok, test::median(t.coarse_ms), test::median(t.fine_ms));
 }
@@ -118,6 +125,7 @@ TEST_P(CoarseToFine, RecoversThreeDMatchFromUniformRotations) {
                               co, tdm_fine_options(), 15.0, 0.3, 5.0, 0.15);
   record(std::string("3dmatch_") + to_string(GetParam()), t);
   EXPECT_GE(t.ok, (95 * runs + 99) / 100);
+  t.verdicts.expect_trustworthy();
 }
 
 TEST_P(CoarseToFine, RecoversHdl32FromAnyYawTiltAndOffset) {
@@ -128,6 +136,7 @@ TEST_P(CoarseToFine, RecoversHdl32FromAnyYawTiltAndOffset) {
                               co, hdl_fine_options(), 10.0, 1.0, 1.0, 0.05);
   record(std::string("hdl32_") + to_string(GetParam()), t);
   EXPECT_GE(t.ok, (99 * runs + 99) / 100);
+  t.verdicts.expect_trustworthy();
 }
 
 INSTANTIATE_TEST_SUITE_P(Solvers, CoarseToFine, ::testing::Values(CoarseSolver::MaxCliqueTls, CoarseSolver::Ransac),

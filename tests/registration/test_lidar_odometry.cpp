@@ -325,6 +325,8 @@ RunFigures run_sequence(const std::vector<georeg::io::PointCloud>& scans, bool d
     registered.push_back(odo.last_scan());
     if (f.index > 0) {
       EXPECT_TRUE(f.registered) << tag << " frame " << f.index << ": " << f.registration.brief_report();
+      EXPECT_TRUE(f.registration.valid) << tag << " frame " << f.index << ": "
+                                        << (f.registration.reasons.empty() ? "" : f.registration.reasons.front());
       EXPECT_GT(f.registration.fitness, 0.8) << tag << " frame " << f.index;
       EXPECT_GT(f.covariance.trace(), 0.0);
       sum_ms += f.time_ms;
