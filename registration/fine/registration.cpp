@@ -352,7 +352,6 @@ void record_verdict(const QualityFigures& q, const FineJudge& judge, double star
   e.degeneracy_ratio = result.degeneracy_ratio;
   e.fitness = q.fitness;
   e.num_inliers = q.num_inliers;
-  e.inlier_rmse = q.inlier_rmse;
   e.plane_rmse = q.plane_rmse;
   e.start_fitness = start_fitness;
   e.gate = opt.max_correspondence_distance;

@@ -40,7 +40,6 @@ struct ValidityEvidence {
   double degeneracy_ratio = 0.0;
   double fitness = 0.0;
   std::size_t num_inliers = 0;
-  double inlier_rmse = 0.0;
   double plane_rmse = 0.0;
   double surface_noise = 0.0;       ///< the target's roughness (stability.hpp surface_roughness)
   double start_fitness = 0.0;       ///< fitness of the initial pose, same gate (a loss beyond 2 % fails)
