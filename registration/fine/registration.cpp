@@ -150,7 +150,7 @@ void prepare_level(LevelData& d, const RegistrationOptions& opt, const LevelPara
     // (Magnusson 2009 builds cells from the full reference scan).
     d.ndt = std::make_unique<NdtMap>(target_cloud.points, lp.ndt_resolution, 6, origin);
   } else {
-    d.target_tree = std::make_unique<KdTree>(d.target);
+    if (!d.target_tree) d.target_tree = std::make_unique<KdTree>(d.target);
     if (opt.neighbor_search == NeighborSearch::VoxelMap) d.target_map = std::make_unique<VoxelMap>(d.target, lp.gate);
   }
   if (opt.method == Method::PointToPlane || opt.method == Method::GICP) {
@@ -302,37 +302,81 @@ constexpr double kFitnessLossTolerance = 0.02;
 /// Likewise for the point-to-plane spread, which moves more from pose to pose near an optimum.
 constexpr double kSpreadGainTolerance = 0.10;
 
-/// The finest level's source points and target tree, which judge every pose the run considers:
-/// a coarse level's result (pyramid_levels) and, for the verdict, the start.
-struct FineJudge {
-  std::vector<Eigen::Vector3d> source;
-  KdTree target;
-  std::vector<Eigen::Vector3d> target_normals;
-  double gate;
-  int threads;
-  double target_extent = 0.0;  ///< RMS distance of the target points from their centroid [m]
-  double target_roughness = 0.0;  ///< surface_roughness of the target [m]
+/// Two figures of a pose on the finest level: the inlier fraction within the final gate and the
+/// RMS point-to-plane residual of those inliers [m].
+struct AlignmentScore {
+  double fitness = 0.0;
+  double plane_rmse = 0.0;
+};
 
-  FineJudge(std::vector<Eigen::Vector3d> source_points, const std::vector<Eigen::Vector3d>& target_points,
+/// The finest level's points, which judge every pose the run considers: a coarse level's result
+/// (pyramid_levels) and, for the verdict, the start. A strided sample of the source suffices for
+/// figures compared with a 2 % tolerance; target normals are found when first needed.
+class FineJudge {
+ public:
+  FineJudge(const std::vector<Eigen::Vector3d>& source_points, const std::vector<Eigen::Vector3d>& target_points,
             const RegistrationOptions& opt)
-      : source(std::move(source_points)), target(target_points), gate(opt.max_correspondence_distance),
-        threads(opt.threads) {
+      : target_(std::make_unique<KdTree>(target_points)), gate_(opt.max_correspondence_distance), k_(opt.num_neighbors),
+        normals_(target_points.size(), Eigen::Vector3d::Zero()), has_normal_(target_points.size(), 0),
+        idx_(static_cast<std::size_t>(opt.num_neighbors)), d2_(idx_.size()) {
+    const std::size_t stride = std::max<std::size_t>(1, source_points.size() / kSample);
+    for (std::size_t i = 0; i < source_points.size(); i += stride) source_.push_back(source_points[i]);
     if (target_points.empty()) return;
-    target_roughness = surface_roughness(target, opt.num_neighbors);
-    CovarianceOptions cov;
-    cov.num_neighbors = opt.num_neighbors;
-    cov.threads = opt.threads;
-    for (const Eigen::Matrix3d& c : estimate_covariances(target_points, target, cov)) target_normals.push_back(plane_normal(c));
+    target_roughness_ = surface_roughness(*target_, opt.num_neighbors, kRoughnessSample);
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
     for (const auto& p : target_points) c += p;
     c /= static_cast<double>(target_points.size());
     double sum_sq = 0.0;
     for (const auto& p : target_points) sum_sq += (p - c).squaredNorm();
-    target_extent = std::sqrt(sum_sq / static_cast<double>(target_points.size()));
+    target_extent_ = std::sqrt(sum_sq / static_cast<double>(target_points.size()));
   }
-  AlignmentScore score(const Eigen::Isometry3d& T_local) const {
-    return score_alignment(source, target, target_normals, T_local, gate, threads);
+
+  double target_extent() const { return target_extent_; }        ///< RMS distance from the centroid [m]
+  double target_roughness() const { return target_roughness_; }  ///< surface_roughness [m]
+  /// The finest level's target tree, for that level's own optimisation: the judge has then judged.
+  std::unique_ptr<KdTree> take_tree() { return std::move(target_); }
+
+  AlignmentScore score(const Eigen::Isometry3d& T_local) {
+    AlignmentScore s;
+    if (source_.empty()) return s;
+    std::size_t hits = 0, planes = 0;
+    double plane_sum_sq = 0.0;
+    for (const Eigen::Vector3d& q : source_) {
+      const Eigen::Vector3d p = T_local * q;
+      std::uint32_t j = 0;
+      double d2 = 0.0;
+      if (!target_->nearest(p, j, d2, gate_ * gate_)) continue;
+      // Every kPlaneEvery-th inlier gives the spread: normals cost a neighbourhood each.
+      if (hits++ % kPlaneEvery != 0) continue;
+      const double r = normal(j).dot(p - target_->points()[j]);
+      plane_sum_sq += r * r;
+      ++planes;
+    }
+    s.fitness = static_cast<double>(hits) / static_cast<double>(source_.size());
+    s.plane_rmse = planes > 0 ? std::sqrt(plane_sum_sq / static_cast<double>(planes)) : 0.0;
+    return s;
   }
+
+ private:
+  static constexpr std::size_t kSample = 1000, kPlaneEvery = 4, kRoughnessSample = 200;
+
+  const Eigen::Vector3d& normal(std::uint32_t j) {
+    if (!has_normal_[j]) {
+      normals_[j] = local_normal(*target_, j, k_, idx_, d2_);
+      has_normal_[j] = 1;
+    }
+    return normals_[j];
+  }
+
+  std::vector<Eigen::Vector3d> source_;
+  std::unique_ptr<KdTree> target_;
+  double gate_;
+  int k_;
+  std::vector<Eigen::Vector3d> normals_;
+  std::vector<std::uint8_t> has_normal_;
+  std::vector<std::uint32_t> idx_;
+  std::vector<double> d2_;
+  double target_extent_ = 0.0, target_roughness_ = 0.0;
 };
 
 /// Whether `after` scores worse than `before`: a lower fitness or a wider point-to-plane spread
@@ -357,9 +401,9 @@ void record_verdict(const QualityFigures& q, const FineJudge& judge, double star
   e.gate = opt.max_correspondence_distance;
   e.voxel = opt.voxel_size;
   e.ndt_cell = opt.method == Method::NDT ? opt.ndt_resolution : 0.0;
-  e.target_extent = judge.target_extent;
-  e.surface_noise = judge.target_roughness;
-  result.surface_noise = judge.target_roughness;
+  e.target_extent = judge.target_extent();
+  e.surface_noise = judge.target_roughness();
+  result.surface_noise = judge.target_roughness();
   result.reasons = validity_reasons(e, opt.validity);
   result.valid = result.reasons.empty();
 }
@@ -386,7 +430,7 @@ RegistrationResult register_clouds(const io::PointCloud& source_cloud, const io:
   // Coarse-to-fine pyramid: level l uses 2^l times the voxel, gate and NDT cell; the finest level
   // (l = 0) is the one the options describe and the one the result reports on.
   Eigen::Isometry3d T_local = shift.inverse() * init_T_target_source * shift;
-  const FineJudge judge(source_pyramid[0], target_pyramid[0], opt);
+  FineJudge judge(source_pyramid[0], target_pyramid[0], opt);
   result.num_source_points = source_pyramid[0].size();
   result.num_target_points = target_pyramid[0].size();
   const AlignmentScore start = judge.score(T_local);
@@ -397,6 +441,7 @@ RegistrationResult register_clouds(const io::PointCloud& source_cloud, const io:
   for (int l = levels - 1; l >= 0; --l) {
     const LevelParams lp = level_params(opt, l);
     level = LevelData{};
+    if (l == 0) level.target_tree = judge.take_tree();
     prepare_level(level, opt, lp, std::move(source_pyramid[l]), std::move(target_pyramid[l]), target_cloud, origin, timer);
 
     constexpr std::size_t kMinPoints = 10;

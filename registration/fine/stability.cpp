@@ -10,7 +10,6 @@
 
 namespace georeg::registration {
 
-namespace {
 Eigen::Vector3d local_normal(const KdTree& tree, std::uint32_t j, int k, std::vector<std::uint32_t>& idx,
                              std::vector<double>& d2) {
   const auto& pts = tree.points();
@@ -18,6 +17,8 @@ Eigen::Vector3d local_normal(const KdTree& tree, std::uint32_t j, int k, std::ve
   if (found < 3) return Eigen::Vector3d::Zero();
   return plane_normal(neighbourhood_covariance(pts, pts[j], idx.data(), found));
 }
+
+namespace {
 
 /// sqrt of the smallest eigenvalue of point j's raw neighbourhood covariance [m]; -1 without one.
 double local_roughness(const KdTree& tree, std::uint32_t j, int k, std::vector<std::uint32_t>& idx,
@@ -47,30 +48,6 @@ double surface_roughness(const KdTree& cloud, int num_neighbors, std::size_t sam
   const auto mid = roughness.begin() + static_cast<std::ptrdiff_t>(roughness.size() / 2);
   std::nth_element(roughness.begin(), mid, roughness.end());
   return *mid;
-}
-
-AlignmentScore score_alignment(const std::vector<Eigen::Vector3d>& source, const KdTree& target,
-                               const std::vector<Eigen::Vector3d>& target_normals, const Eigen::Isometry3d& T,
-                               double max_distance, int threads) {
-  AlignmentScore score;
-  if (source.empty()) return score;
-  const double max_sq = max_distance * max_distance;
-  const long n = static_cast<long>(source.size());
-  long hits = 0;
-  double plane_sum_sq = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : hits, plane_sum_sq) num_threads(threads)
-  for (long i = 0; i < n; ++i) {
-    std::uint32_t j = 0;
-    double d2 = 0.0;
-    const Eigen::Vector3d p = T * source[static_cast<std::size_t>(i)];
-    if (!target.nearest(p, j, d2, max_sq)) continue;
-    ++hits;
-    const double r = target_normals[j].dot(p - target.points()[j]);
-    plane_sum_sq += r * r;
-  }
-  score.fitness = static_cast<double>(hits) / static_cast<double>(n);
-  score.plane_rmse = hits > 0 ? std::sqrt(plane_sum_sq / static_cast<double>(hits)) : 0.0;
-  return score;
 }
 
 QualityFigures evaluate_alignment(const std::vector<Eigen::Vector3d>& source, const KdTree& target,

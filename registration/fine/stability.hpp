@@ -32,16 +32,9 @@ struct QualityFigures {
 /// [m] (a noisy plane's noise sigma; curvature adds to it). It does not depend on any pose.
 double surface_roughness(const KdTree& cloud, int num_neighbors, std::size_t sample = 1000);
 
-/// Two figures of a pose, for comparing poses on the same points: the inlier fraction of `source`
-/// within `max_distance` and the RMS point-to-plane residual of those inliers against
-/// `target_normals` (one unit normal per target point) [m].
-struct AlignmentScore {
-  double fitness = 0.0;
-  double plane_rmse = 0.0;
-};
-AlignmentScore score_alignment(const std::vector<Eigen::Vector3d>& source, const KdTree& target,
-                               const std::vector<Eigen::Vector3d>& target_normals,
-                               const Eigen::Isometry3d& T_target_source, double max_distance, int threads);
+/// Unit normal of target point j from its raw k-neighbourhood (zero with fewer than 3 neighbours).
+Eigen::Vector3d local_normal(const KdTree& tree, std::uint32_t j, int k, std::vector<std::uint32_t>& idx,
+                             std::vector<double>& d2);
 
 QualityFigures evaluate_alignment(const std::vector<Eigen::Vector3d>& source, const KdTree& target,
                                   const Eigen::Isometry3d& T_target_source, double max_distance,
