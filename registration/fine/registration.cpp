@@ -336,7 +336,11 @@ class FineJudge {
   /// The finest level's target tree, for that level's own optimisation: the judge has then judged.
   std::unique_ptr<KdTree> take_tree() { return std::move(target_); }
 
-  AlignmentScore score(const Eigen::Isometry3d& T_local) {
+  AlignmentScore score(const Eigen::Isometry3d& T_local) { return score_on(*target_, T_local); }
+
+  /// The same figures on `tree`, a tree over the same target points (the finest level's own,
+  /// after take_tree()).
+  AlignmentScore score_on(const KdTree& tree, const Eigen::Isometry3d& T_local) {
     AlignmentScore s;
     if (source_.empty()) return s;
     std::size_t hits = 0, planes = 0;
@@ -345,10 +349,10 @@ class FineJudge {
       const Eigen::Vector3d p = T_local * q;
       std::uint32_t j = 0;
       double d2 = 0.0;
-      if (!target_->nearest(p, j, d2, gate_ * gate_)) continue;
+      if (!tree.nearest(p, j, d2, gate_ * gate_)) continue;
       // Every kPlaneEvery-th inlier gives the spread: normals cost a neighbourhood each.
       if (hits++ % kPlaneEvery != 0) continue;
-      const double r = normal(j).dot(p - target_->points()[j]);
+      const double r = normal(tree, j).dot(p - tree.points()[j]);
       plane_sum_sq += r * r;
       ++planes;
     }
@@ -360,9 +364,9 @@ class FineJudge {
  private:
   static constexpr std::size_t kSample = 1000, kPlaneEvery = 4, kRoughnessSample = 200;
 
-  const Eigen::Vector3d& normal(std::uint32_t j) {
+  const Eigen::Vector3d& normal(const KdTree& tree, std::uint32_t j) {
     if (!has_normal_[j]) {
-      normals_[j] = local_normal(*target_, j, k_, idx_, d2_);
+      normals_[j] = local_normal(tree, j, k_, idx_, d2_);
       has_normal_[j] = 1;
     }
     return normals_[j];
@@ -388,7 +392,7 @@ bool scores_worse(const AlignmentScore& after, const AlignmentScore& before) {
 }
 
 /// The verdict of validity.hpp on the finished result.
-void record_verdict(const QualityFigures& q, const FineJudge& judge, double start_fitness,
+void record_verdict(const QualityFigures& q, const FineJudge& judge, double start_fitness, double end_fitness,
                     const RegistrationOptions& opt, RegistrationResult& result) {
   ValidityEvidence e;
   e.no_overlap = result.termination == Termination::TooFewCorrespondences;
@@ -398,6 +402,7 @@ void record_verdict(const QualityFigures& q, const FineJudge& judge, double star
   e.num_inliers = q.num_inliers;
   e.plane_rmse = q.plane_rmse;
   e.start_fitness = start_fitness;
+  e.end_fitness = end_fitness;
   e.gate = opt.max_correspondence_distance;
   e.voxel = opt.voxel_size;
   e.ndt_cell = opt.method == Method::NDT ? opt.ndt_resolution : 0.0;
@@ -480,7 +485,8 @@ RegistrationResult register_clouds(const io::PointCloud& source_cloud, const io:
   record_precision(final_system, q, opt, result);
   result.T_target_source = shift * T_local * shift.inverse();
   record_termination(result);
-  record_verdict(q, judge, start.fitness, opt, result);
+  const double end_fitness = level.target_tree ? judge.score_on(*level.target_tree, T_local).fitness : q.fitness;
+  record_verdict(q, judge, start.fitness, end_fitness, opt, result);
   timer.lap("evaluate");
   return result;
 }

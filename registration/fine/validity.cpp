@@ -76,8 +76,10 @@ std::vector<std::string> validity_reasons(const ValidityEvidence& e, const Valid
     out.push_back(format("degenerate: the geometry leaves a direction unconstrained (degeneracy ratio %.2g)",
                          e.degeneracy_ratio));
   }
-  if (e.fitness < 0.98 * e.start_fitness) {
-    out.push_back(format("moved away: fitness %.3f at the result, %.3f at the start", e.fitness, e.start_fitness));
+  // A fine stage may trade a little fitness for accuracy (a tight gate, GICP's own cost); a loss
+  // beyond a tenth of the start's is a run that went the wrong way.
+  if (e.end_fitness < 0.9 * e.start_fitness) {
+    out.push_back(format("moved away: fitness %.3f at the result, %.3f at the start", e.end_fitness, e.start_fitness));
   }
   scale_reasons(e, o, out);
   return out;

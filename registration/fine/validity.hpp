@@ -42,7 +42,8 @@ struct ValidityEvidence {
   std::size_t num_inliers = 0;
   double plane_rmse = 0.0;
   double surface_noise = 0.0;       ///< the target's roughness (stability.hpp surface_roughness)
-  double start_fitness = 0.0;       ///< fitness of the initial pose, same gate (a loss beyond 2 % fails)
+  double start_fitness = 0.0;       ///< fitness of the initial pose on a sample of the source, same gate
+  double end_fitness = 0.0;         ///< the same sample at the result (a loss beyond 10 % of the start's fails)
   double gate = 0.0;                ///< final correspondence gate
   double voxel = 0.0;               ///< 0: not downsampled
   double ndt_cell = 0.0;            ///< 0: not NDT

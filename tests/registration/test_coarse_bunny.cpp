@@ -109,6 +109,7 @@ TEST(StanfordBunny, EveryOverlappingPairFromRandomStarts) {
       const bool good = r.coarse.valid && e.rotation_deg < 2.0 && e.translation_m < 0.002;
       ok += good;
       verdicts.add(e.rotation_deg < 2.0 && e.translation_m < 0.002, r.coarse.valid && r.fine.valid);
+      if (r.coarse.valid && !r.fine.valid) std::printf("  invalid: %s\n", r.fine.reasons.front().c_str());
       std::printf("  %-8s -> %-8s overlap %.2f: coarse %s %6.2f deg %6.1f mm (%zu inliers), fine %6.3f deg %5.2f mm %s\n",
                   src.name.c_str(), tgt.name.c_str(), pr.overlap, r.coarse.valid ? "valid" : "INVALID",
                   ec.rotation_deg, 1e3 * ec.translation_m, r.coarse.inliers.size(), e.rotation_deg,
