@@ -383,12 +383,14 @@ class FineJudge {
   double target_extent_ = 0.0, target_roughness_ = 0.0;
 };
 
-/// Whether `after` scores worse than `before`: a lower fitness or a wider point-to-plane spread
-/// beyond the tolerances (a coarse level that slid the pose along the scene keeps its fitness but
-/// not its residuals).
-bool scores_worse(const AlignmentScore& after, const AlignmentScore& before) {
+/// Whether `after` scores worse than `before`: a lower fitness, or a wider point-to-plane spread
+/// that also leaves what the verdict accepts (`spread_bound`, validity.hpp). A coarse level that
+/// slid the pose along the scene keeps its fitness but not its residuals; a coarse level's own
+/// optimum may widen them a little and stay well inside the bound.
+bool scores_worse(const AlignmentScore& after, const AlignmentScore& before, double spread_bound) {
   return after.fitness < (1.0 - kFitnessLossTolerance) * before.fitness ||
-         (before.plane_rmse > 0.0 && after.plane_rmse > (1.0 + kSpreadGainTolerance) * before.plane_rmse);
+         (before.plane_rmse > 0.0 && after.plane_rmse > (1.0 + kSpreadGainTolerance) * before.plane_rmse &&
+          after.plane_rmse > spread_bound);
 }
 
 /// The verdict of validity.hpp on the finished result.
@@ -468,7 +470,7 @@ RegistrationResult register_clouds(const io::PointCloud& source_cloud, const io:
     }
     if (l > 0) {
       const AlignmentScore level_score = judge.score(T_level);
-      if (scores_worse(level_score, level_start)) {
+      if (scores_worse(level_score, level_start, opt.validity.max_plane_spread * opt.max_correspondence_distance)) {
         result.notes.push_back(format("pyramid level %d set aside: at the finest level fitness %.3f and point-to-plane "
                                       "RMS %.3g m, against %.3f and %.3g m at its start",
                                       l, level_score.fitness, level_score.plane_rmse, level_start.fitness,

@@ -52,7 +52,7 @@ struct RegistrationOptions {
   /// max_correspondence_distance and ndt_resolution, each level starting from the previous one's
   /// pose; this widens the basin of convergence. A coarse level's pose is kept only if the finest
   /// level (its points, the final gate) scores it no worse than the pose it started from (fitness
-  /// at most 2 % lower, point-to-plane RMS at most 10 % higher), so a coarse level cannot slide a
+  /// at most 2 % lower; point-to-plane RMS not widened past the verdict's bound), so a coarse level cannot slide a
   /// good start away. 1 = single level; voxel_size = 0 (no
   /// downsampling) also means a single level.
   int pyramid_levels = 3;
