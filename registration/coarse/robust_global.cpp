@@ -228,7 +228,11 @@ CoarseResult solve(const std::vector<Eigen::Vector3d>& source, const std::vector
     finalize_coarse_result(source, target, options, res);
     res.timing_ms.emplace_back("refit", ms_since(t1));
   }
-  if (source.size() < 3) res.message = "fewer than 3 correspondences";
+  if (source.size() < 3) {
+    res.message = "only " + std::to_string(source.size()) +
+                  " descriptor correspondence(s), at least 3 are needed: no estimate (is the coarse keypoint grid "
+                  "too coarse for the clouds?)";
+  }
   res.time_ms = ms_since(t0);
   return res;
 }
