@@ -1,5 +1,6 @@
 #include "apps/commands.hpp"
 #include "apps/console.hpp"
+#include "apps/register_flags.hpp"
 
 #include "io/error.hpp"
 #include "pipeline/scan_registration/register_pair.hpp"
@@ -67,30 +68,6 @@ void build_job(RegisterArgs& a) {
   if (job.scale.coarse_noise && *job.scale.coarse_noise == 0.0) job.scale.coarse_noise.reset();  // 0: the default
   if (!a.source_viewpoint.empty()) job.source_viewpoint = Eigen::Vector3d(a.source_viewpoint.data());
   if (!a.target_viewpoint.empty()) job.target_viewpoint = Eigen::Vector3d(a.target_viewpoint.data());
-}
-
-/// An options error in the user's words: "options.voxel_size must be ..." names the flag instead.
-[[noreturn]] void rethrow_with_flag(const std::invalid_argument& e) {
-  static const std::pair<const char*, const char*> kFlags[] = {
-      {"options.voxel_size", "--voxel"},
-      {"options.max_correspondence_distance", "--max-corr"},
-      {"options.initial_gate_factor", "--gate-factor"},
-      {"options.num_neighbors", "--neighbors"},
-      {"options.ndt_resolution", "--ndt-resolution"},
-      {"options.kernel.scale", "--kernel-scale"},
-      {"options.max_iterations", "--max-iterations"},
-      {"options.pyramid_levels", "--pyramid"},
-      {"options.threads", "--threads"},
-      {"coarse options.voxel_size", "--coarse-voxel"},
-      {"coarse options.solver.noise_bound", "--coarse-noise"},
-      {"target options.alpha_w", "--target-alpha"},
-  };
-  const std::string what = e.what();
-  for (const auto& [field, flag] : kFlags) {
-    const std::string f = field;
-    if (what.rfind(f + " ", 0) == 0) throw std::invalid_argument(std::string(flag) + ": " + what.substr(f.size() + 1));
-  }
-  throw e;
 }
 
 /// Exit 0 for a valid registration, 3 for none (result.json says why); --quiet never hides the 3.
